@@ -409,6 +409,79 @@ static void fill_gaps(double* x, size_t n) {
   }
 }
 
+/* end to end on one real stride: the chord form (gd_spatial_human_settings)
+ * with the reference events, with the events the detector finds on the
+ * shank rate, and with the detected heel strikes but the reference toe-offs.
+ * The stride-length goal (3 %) is checked where the detected heel strike is
+ * within 15 ms of the reference; the rest must stay inside the envelope
+ * measured when this was written (docs/stride-length.md §6: -12..+2 %,
+ * almost all of it from heel strikes detected ~60 ms late on marker-derived
+ * rates), so that a change of the detector or of the spatial code that
+ * worsens it shows. */
+static void end_to_end(const char* what, const gdStride* ref, const gdStride* det,
+                       const gdSpatial* r_ref, const gdSpatial* r_det, const gdSpatial* r_mix,
+                       double truth) {
+  if (!isfinite(det->hs_time)) {
+    printf("%s: no detected stride (the recording starts or ends inside it)\n", what);
+    return;
+  }
+  double ehs = det->hs_time - ref->hs_time, eto = det->to_time - ref->to_time;
+  double e_ref = r_ref->length_chord / truth - 1, e_det = r_det->length_chord / truth - 1;
+  double e_mix = r_mix->length_chord / truth - 1;
+  printf(
+      "%s end to end: detected HS %+.0f ms, TO %+.0f ms; chord %+.1f %% (reference events "
+      "%+.1f %%, detected HS only %+.1f %%)\n",
+      what, 1e3 * ehs, 1e3 * eto, 100 * e_det, 100 * e_ref, 100 * e_mix);
+  if (fabs(ehs) <= 0.015) GD_CHECK_MSG(fabs(e_det) < 0.03, "%s: %+.3f", what, e_det);
+  GD_CHECK_MSG(e_det > -0.15 && e_det < 0.05, "%s: %+.3f", what, e_det);
+}
+
+/* the strides st[ns] with the heel strikes of det[ns] and their own toe-offs
+ * (how much of an end-to-end error the heel strikes alone cause) */
+static void mix_strides(gdStride* mx, const gdStride* st, const gdStride* det, size_t ns) {
+  for (size_t q = 0; q < ns; q++) {
+    mx[q] = st[q];
+    mx[q].hs_time = det[q].hs_time;
+    mx[q].next_hs_time = det[q].next_hs_time;
+  }
+}
+
+/* end to end: the strides st[ns] again with events detected on the shank
+ * rates themselves (gd_events_detect, default settings, each side apart):
+ * det[q] is the detected stride whose HS lies within 0.15 s of st[q]'s (side
+ * kept). Returns the number of strides matched; unmatched ones get NaN times. */
+static size_t detected_strides(gdStride* det, const gdStride* st, size_t ns,
+                               const gdSpatialInput* in) {
+  size_t matched = 0;
+  for (size_t q = 0; q < ns; q++) {
+    memset(&det[q], 0, sizeof det[q]);
+    det[q].side = st[q].side;
+    det[q].hs_time = det[q].to_time = det[q].ms_time = det[q].next_hs_time = NAN;
+  }
+  for (int sd = 0; sd < 2; sd++) {
+    if (!in->shank_rate[sd]) continue;
+    size_t cap = gd_events_capacity(in->n, in->rate_hz, NULL), nev = 0, nst = 0;
+    gdEvent* ev = malloc(cap * sizeof *ev);
+    gdStride* ds = malloc(cap * sizeof *ds);
+    if (ev && ds &&
+        gd_events_detect(ev, cap, &nev, in->shank_rate[sd], in->n, in->t0, in->rate_hz, sd, NULL) ==
+            GD_OK &&
+        gd_events_strides(ds, cap, &nst, ev, nev, sd, 2.5) == GD_OK)
+      for (size_t q = 0; q < ns; q++) {
+        if (st[q].side != sd) continue;
+        for (size_t j = 0; j < nst; j++)
+          if (fabs(ds[j].hs_time - st[q].hs_time) < 0.15) {
+            det[q] = ds[j];
+            matched++;
+            break;
+          }
+      }
+    free(ev);
+    free(ds);
+  }
+  return matched;
+}
+
 /* real kinematics: virtual thigh/shank gyroscopes from the GTK treadmill
  * markers (GTRO-LEK thigh, LEK-LM shank, 6 Hz zero-lag, derivative, plus a
  * 2°/s bias), force-plate events; truth = the heel's displacement on the belt
@@ -493,6 +566,26 @@ static void test_gtk(void) {
     GD_CHECK_EQ_INT(gd_spatial_strides(pf, st, 2, wt, ws, n, time[0], 100.0, lt, ls, NULL), GD_OK);
     GD_CHECK_EQ_INT(gd_spatial_strides(hu, st, 2, wt, ws, n, time[0], 100.0, lt, ls, &human),
                     GD_OK);
+    /* end to end: events detected on the biased shank rate */
+    gdSpatialInput in;
+    memset(&in, 0, sizeof in);
+    in.thigh_rate[GD_RIGHT] = wt;
+    in.shank_rate[GD_RIGHT] = ws;
+    in.thigh_length[GD_RIGHT] = lt;
+    in.shank_length[GD_RIGHT] = ls;
+    in.n = n;
+    in.t0 = time[0];
+    in.rate_hz = 100.0;
+    gdStride ds[2];
+    gdSpatial de[2];
+    gdSpatialSettings chord = gd_spatial_human_settings;
+    /* the first stride starts 0.21 s into the recording: no mid-swing before it */
+    GD_CHECK_EQ_INT(detected_strides(ds, st, 2, &in), 1);
+    GD_CHECK_EQ_INT(gd_spatial_compute(de, ds, 2, &in, &chord), GD_OK);
+    gdStride mx[2];
+    gdSpatial rm[2];
+    mix_strides(mx, st, ds, 2);
+    GD_CHECK_EQ_INT(gd_spatial_compute(rm, mx, 2, &in, &chord), GD_OK);
     /* the same without the bias */
     gdSpatial h0[2];
     for (size_t i = 0; i < n; i++) {
@@ -514,6 +607,9 @@ static void test_gtk(void) {
           k, vb, T, truth, 100 * (pf[k].length_chord / truth - 1),
           100 * (pf[k].length_fk / truth - 1), GD_SPATIAL_ROCKER_STATURE * (lt + ls) / 0.491,
           100 * (hu[k].length_fk / truth - 1), hu[k].velocity, truth / T);
+      char what[32];
+      snprintf(what, sizeof what, "GTK stride %d", k);
+      end_to_end(what, &st[k], &ds[k], &hu[k], &de[k], &rm[k], truth);
       GD_CHECK(fabs(truth - 1.15) < 0.05);
       /* the foot's roll-over matters: the point foot falls short, the rocker is within 3 % */
       GD_CHECK(pf[k].length_fk < 0.95 * truth);
@@ -669,8 +765,18 @@ static void test_pig(void) {
   gdSpatialSettings human = gd_spatial_human_settings;
   GD_CHECK_EQ_INT(gd_spatial_compute(pf, st, ns, &in, NULL), GD_OK);
   GD_CHECK_EQ_INT(gd_spatial_compute(hu, st, ns, &in, &human), GD_OK);
+  gdStride ds[8];
+  gdSpatial de[8];
+  GD_CHECK_EQ_INT(detected_strides(ds, st, ns, &in), ns);
+  GD_CHECK_EQ_INT(gd_spatial_compute(de, ds, ns, &in, &human), GD_OK);
+  gdStride mx[8];
+  gdSpatial rm[8];
+  mix_strides(mx, st, ds, ns);
+  GD_CHECK_EQ_INT(gd_spatial_compute(rm, mx, ns, &in, &human), GD_OK);
   for (size_t k = 0; k < ns; k++) {
     double truth = st[k].side == GD_LEFT ? 1.3054 : 1.2714;
+    end_to_end(st[k].side == GD_LEFT ? "gait-pig L" : "gait-pig R", &st[k], &ds[k], &hu[k], &de[k],
+               &rm[k], truth);
     printf(
         "gait-pig %s stride %.3f-%.3f s: ANALYSIS %.4f m; chord %+.1f %%, point-foot %s %+.1f %%,"
         " human %s %+.1f %% (fk %+.1f %%)\n",
@@ -839,9 +945,18 @@ static void test_osim(void) {
     gdSpatialSettings human = gd_spatial_human_settings;
     GD_CHECK_EQ_INT(gd_spatial_compute(pf, st, ns, &in, NULL), GD_OK);
     GD_CHECK_EQ_INT(gd_spatial_compute(hu, st, ns, &in, &human), GD_OK);
+    gdStride ds[8];
+    gdSpatial de[8];
+    GD_CHECK(detected_strides(ds, st, ns, &in) >= 1);
+    GD_CHECK_EQ_INT(gd_spatial_compute(de, ds, ns, &in, &human), GD_OK);
+    gdStride mx[8];
+    gdSpatial rm[8];
+    mix_strides(mx, st, ds, ns);
+    GD_CHECK_EQ_INT(gd_spatial_compute(rm, mx, ns, &in, &human), GD_OK);
     for (size_t q = 0; q < ns; q++) {
       int k = st[q].side == GD_LEFT ? 0 : 1;
       double T = st[q].next_hs_time - st[q].hs_time, truth = belt[k] * T;
+      end_to_end(k ? "subject01 R" : "subject01 L", &st[q], &ds[q], &hu[q], &de[q], &rm[q], truth);
       printf(
           "subject01 %s stride %.3f-%.3f s (belt %.3f m/s): truth %.4f m; chord %+.1f %%, "
           "point-foot %s %+.1f %%,"
