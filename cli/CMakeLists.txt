@@ -15,6 +15,7 @@ add_executable(gaitdyn
   cmd_control.c
   cmd_inverse.c
   cmd_model.c
+  progress.c
 )
 target_link_libraries(gaitdyn PRIVATE gaitdyn_static)
 gd_target_flags(gaitdyn)

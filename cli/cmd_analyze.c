@@ -12,6 +12,7 @@
 #include "gaitdyn/analyze.h"
 #include "gaitdyn/report.h"
 #include "model_args.h"
+#include "progress.h"
 
 static void help(FILE* f) {
   fprintf(f,
@@ -51,15 +52,6 @@ static void help(FILE* f) {
           "  gaitdyn analyze                                  built-in synthetic trial\n"
           "  gaitdyn analyze walk_ik.mot --mass 72.6 --height 1.80 -o out\n",
           gd_cli_model_help);
-}
-
-/* progress bar on stderr when it is a terminal */
-static void bar(void* user, double f, const char* stage) {
-  (void)user;
-  int w = 30, k = (int)(f * w + 0.5);
-  fprintf(stderr, "\r[%.*s%*s] %3.0f%% %-48.48s", k, "##############################", w - k, "", 100 * f, stage);
-  if (f >= 1.0) fputc('\n', stderr);
-  fflush(stderr);
 }
 
 /* value of --opt V or --opt=V at argv[*i] (advances *i), or NULL */
@@ -169,7 +161,7 @@ int gd_cmd_analyze(int argc, char** argv) {
     }
     s.motor = &motor;
   }
-  if (!quiet && isatty(2)) s.progress = bar;
+  if (gd_cli_progress_wanted(quiet)) s.progress = gd_cli_progress_bar;
 
   if (!ninputs) printf("gaitdyn analyze: no input given: running the built-in synthetic walking trial\n");
   gdAnalyzeSummary sum;

@@ -16,6 +16,7 @@
 #include "gaitdyn/io.h"
 #include "gaitdyn/spatial.h"
 #include "gaitdyn/temporal.h"
+#include "progress.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -31,7 +32,7 @@ static void help(FILE* f) {
   fprintf(f,
           "usage: gaitdyn gyro IN.csv -o STRIDES.csv [--events EVENTS.csv] [--json SUMMARY.json]\n"
           "                    [--thigh-length M --shank-length M | --height M]\n"
-          "                    [--axis x|y|z [--flip]] [--rate HZ]\n\n"
+          "                    [--axis x|y|z [--flip]] [--rate HZ] [-q]\n\n"
           "Gait events (heel strike HS, toe-off TO, mid-swing MS), temporal parameters and\n"
           "stride length/velocity from shank (and thigh) gyroscopes of one or both legs.\n"
           "IN is a CSV, or an OpenSim/OpenSense .sto (or .mot) of IMU angular velocities.\n\n"
@@ -60,7 +61,9 @@ static void help(FILE* f) {
           "  --height M            body height, m: thigh 0.245 H, shank 0.246 H (Winter 2009)\n"
           "  --axis x|y|z          sagittal axis of every sensor (default: detected, see docs/gyro.md)\n"
           "  --flip                with --axis: the axis points the other way (shank mid-swing < 0)\n"
-          "  --rate HZ             sample rate when there is no time_s column (or resample to it)\n\n"
+          "  --rate HZ             sample rate when there is no time_s column (or resample to it)\n"
+          "  -q, --quiet           no progress bar (drawn on stderr, when it is a terminal,\n"
+          "                        while a CSV is read: 24 h at 100 Hz take about 40 s)\n\n"
           "output columns (STRIDES.csv):\n"
           "  side, hs_s, to_s, next_hs_s, stride_time_s, stance_s, swing_s, stance_pct, swing_pct,\n"
           "  cadence_steps_min, step_time_s, double_support_s, double_support_pct, stride_length_m,\n"
@@ -271,7 +274,7 @@ static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char
 int gd_cmd_gyro(int argc, char** argv) {
   const char *in = NULL, *out = NULL, *evout = NULL, *jsout = NULL;
   double lt = NAN, ls = NAN, height = NAN, rate = NAN;
-  int axis = -1, flip = 0;
+  int axis = -1, flip = 0, quiet = 0;
 
   /* arguments */
   for (int i = 1; i < argc; i++) {
@@ -322,6 +325,8 @@ int gd_cmd_gyro(int argc, char** argv) {
       axis = v[0] - 'x';
     } else if (!strcmp(a, "--flip")) {
       flip = 1;
+    } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
+      quiet = 1;
     } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "%s: unknown option '%s' (try --help)\n", CMD, a);
       return GD_EXIT_USAGE;
@@ -357,6 +362,7 @@ int gd_cmd_gyro(int argc, char** argv) {
   ro.axis = axis;
   ro.flip = flip;
   ro.max_gap_s = MAX_GAP_S;
+  if (gd_cli_progress_wanted(quiet)) ro.progress = gd_cli_progress_bar;
   gdGaitRecording rec;
   gdStatus st = gd_gait_read(&rec, in, &ro, err, sizeof err);
   if (st != GD_OK) {

@@ -38,6 +38,8 @@ const gdGaitReadOptions gd_gait_read_default_options = {
     .flip = 0,
     .max_gap_s = 0.1,
     .min_duration_s = 2.0,
+    .progress = NULL,
+    .progress_user = NULL,
 };
 
 static const char* const side_name[2] = {"left", "right"};
@@ -421,6 +423,8 @@ gdStatus gd_gait_read_csv(gdGaitRecording* rec, const char* path, const gdGaitRe
   gdCsvOptions co = gd_csv_default_options;
   co.empty = GD_CSV_EMPTY_NAN;
   co.allow_nonfinite = 1;
+  co.progress = o->progress;
+  co.progress_user = o->progress_user;
   gdTable* t = NULL;
   GD_TRY(gd_csv_read(path, &co, &t, err, err_sz));
   rec->rows = t->nrows;

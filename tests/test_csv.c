@@ -4,6 +4,8 @@
  * real files, and allocation failure. */
 #include <math.h>
 #include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "gaitdyn/io.h"
 #include "internal.h"
@@ -406,8 +408,64 @@ static void test_alloc_failures(void) {
   gdi_alloc_reset_counters();
 }
 
+/* progress of gd_csv_read / gd_csv_read_mem: fractions of the bytes read,
+ * non-decreasing, at most ~200 reports plus the final 1; none of 1 when the
+ * read fails */
+typedef struct progressLog {
+  int calls, ones, bad_stage;
+  double last, min_step;
+  int decreasing;
+} progressLog;
+
+static void log_progress(void* user, double f, const char* stage) {
+  progressLog* p = user;
+  if (p->calls && f < p->last) p->decreasing = 1;
+  if (p->calls && f - p->last < p->min_step) p->min_step = f - p->last;
+  if (!stage || strcmp(stage, "reading")) p->bad_stage = 1;
+  p->last = f;
+  p->calls++;
+  p->ones += f == 1.0;
+  GD_CHECK(f >= 0.0 && f <= 1.0);
+}
+
+static void test_progress(void) {
+  enum { ROWS = 20000 };
+  size_t cap = 64 + ROWS * 32;
+  char* text = malloc(cap);
+  size_t len = (size_t)snprintf(text, cap, "time_s,a_deg\n");
+  for (int i = 0; i < ROWS; i++)
+    len += (size_t)snprintf(text + len, cap - len, "%d.%02d,%d\n", i / 100, i % 100, i % 7);
+  gdCsvOptions o = gd_csv_default_options;
+  o.progress = log_progress;
+  for (int file = 0; file < 2; file++) {
+    progressLog p = {0, 0, 0, 0.0, 1.0, 0};
+    o.progress_user = &p;
+    gdTable* t = NULL;
+    char err[256] = "";
+    gdStatus s = file ? gd_csv_read(gd_test_put("progress.csv", text), &o, &t, err, sizeof err)
+                      : gd_csv_read_mem(text, len, "progress.csv", &o, &t, err, sizeof err);
+    GD_CHECK_EQ_INT(s, GD_OK);
+    GD_CHECK(t && t->nrows == ROWS);
+    GD_CHECK_MSG(p.calls > 100 && p.calls <= 202, "%d progress reports", p.calls);
+    GD_CHECK_EQ_INT(p.ones, 1);
+    GD_CHECK(p.last == 1.0 && !p.decreasing && !p.bad_stage);
+    GD_CHECK(p.min_step >= 0.0);
+    gd_table_free(t);
+  }
+  /* a row that fails at the end: reports up to there, never 1 */
+  len += (size_t)snprintf(text + len, cap - len, "9999,x\n");
+  progressLog p = {0, 0, 0, 0.0, 1.0, 0};
+  o.progress_user = &p;
+  gdTable* t = NULL;
+  char err[256] = "";
+  GD_CHECK_EQ_INT(gd_csv_read_mem(text, len, "bad.csv", &o, &t, err, sizeof err), GD_ERR_FORMAT);
+  GD_CHECK(t == NULL && p.calls > 100 && p.ones == 0 && p.last > 0.99);
+  free(text);
+}
+
 int main(void) {
   test_read_basic();
+  test_progress();
   test_read_errors();
   test_round_trip();
   test_stream();

@@ -74,6 +74,27 @@ static void test_units(void) {
   GD_CHECK(d.gyro[1][1] == NULL && d.in.n == 0);
 }
 
+/* the reading progress reaches the caller through gdGaitReadOptions */
+static void count_progress(void* user, double f, const char* stage) {
+  double* last = user;
+  GD_CHECK(f >= last[0] && !strcmp(stage, "reading"));
+  last[0] = f;
+  last[1] += 1.0;
+}
+
+static void test_progress(void) {
+  gdGaitRecording d;
+  char err[512] = "";
+  double log[2] = {0.0, 0.0}; /* last fraction, calls */
+  gdGaitReadOptions o = gd_gait_read_default_options;
+  o.progress = count_progress;
+  o.progress_user = log;
+  GD_CHECK_EQ_INT(gd_gait_read_csv(&d, make_ramp("p.csv", 3000, 100, 1, 0, "dps", 10, 20), &o, err, sizeof err),
+                  GD_OK);
+  GD_CHECK_MSG(log[0] == 1.0 && log[1] > 100, "last %g after %g calls", log[0], log[1]);
+  gd_gait_recording_free(&d);
+}
+
 static void test_column_errors(void) {
   gdGaitRecording r;
   char err[512] = "";
@@ -268,6 +289,7 @@ static void test_walker(void) {
 }
 
 int main(void) {
+  test_progress();
   test_units();
   test_column_errors();
   test_gaps();

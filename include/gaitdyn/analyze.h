@@ -41,9 +41,6 @@ extern "C" {
 
 #define GD_ANALYZE_MAX_SPEEDS 8
 
-/* Progress report: fraction in [0, 1] and the stage being worked on. */
-typedef void (*gdProgressFn)(void* user, double fraction, const char* stage);
-
 /* Settings of the main job. Start from gd_analyze_default_settings. */
 typedef struct gdAnalyzeSettings {
   gdTrialSettings trial;      /* filtering of the angles (6 Hz zero-lag) */

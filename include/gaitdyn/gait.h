@@ -134,9 +134,12 @@ typedef struct gdGaitReadOptions {
   int flip;              /* with axis >= 0: the axis points the other way (default 0) */
   double max_gap_s;      /* s, longest NaN run that is interpolated (0.1) */
   double min_duration_s; /* s, shortest recording accepted (2.0) */
+  gdProgressFn progress; /* CSV: the fraction of the file read (stage "reading", as
+                            gdCsvOptions.progress); .sto: not reported. NULL (default): none */
+  void* progress_user;   /* passed to progress */
 } gdGaitReadOptions;
 
-/* {0 Hz (from time_s), axis -1 (detect), no flip, 0.1 s, 2.0 s} */
+/* {0 Hz (from time_s), axis -1 (detect), no flip, 0.1 s, 2.0 s, no progress} */
 GD_API extern const gdGaitReadOptions gd_gait_read_default_options;
 
 /* A recording read from a file: `in` is ready for gd_gait_analyze; its

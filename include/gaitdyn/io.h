@@ -246,9 +246,13 @@ typedef struct gdCsvOptions {
   gdCsvEmpty empty;      /* empty fields: error (default) or NaN */
   int allow_nonfinite;   /* 0 (default): "nan", "inf" and overflowing numbers are errors;
                             1: read as NaN/±Inf */
+  gdProgressFn progress; /* gd_csv_read / gd_csv_read_mem: called with the fraction of the
+                            input's bytes read (stage "reading"), at most ~200 times, and
+                            with 1 at the end of a successful read; NULL (default): none */
+  void* progress_user;   /* passed to progress */
 } gdCsvOptions;
 
-/* {',' detection (0), '#', 1, GD_CSV_EMPTY_ERROR, 0} */
+/* {',' detection (0), '#', 1, GD_CSV_EMPTY_ERROR, 0, no progress} */
 GD_API extern const gdCsvOptions gd_csv_default_options;
 
 /* Read a whole CSV file into a new table (opts NULL: defaults). Rows must all

@@ -73,6 +73,11 @@ typedef struct gdWarningStat {
   long last_index;  /* sample/step index of the last occurrence, -1 if none */
 } gdWarningStat;
 
+/* Progress report of long work: fraction done in [0, 1] (non-decreasing, 1 at
+ * the end) and the stage being worked on. Called from the library's thread;
+ * it must not call back into the call that reports. */
+typedef void (*gdProgressFn)(void* user, double fraction, const char* stage);
+
 #ifdef __cplusplus
 }
 #endif

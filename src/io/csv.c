@@ -13,7 +13,7 @@
 
 #include "io_internal.h"
 
-const gdCsvOptions gd_csv_default_options = {0, '#', 1, GD_CSV_EMPTY_ERROR, 0};
+const gdCsvOptions gd_csv_default_options = {0, '#', 1, GD_CSV_EMPTY_ERROR, 0, NULL, NULL};
 const gdWriteOptions gd_write_default_options = {0, ',', 1, NULL, -1};
 
 /* libcsv parser state "row not begun" (csv_parser.pstate) */
@@ -403,15 +403,24 @@ static gdStatus read_all(gdCsvReader* r, gdTable** out, char* err, size_t err_sz
   if (!row) return gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", r->L.name);
   gdStatus s;
   long line = 0;
+  double next_report = 0.0; /* report every 1/200 of the input */
   while ((s = gd_csv_next(r, row, &line, err, err_sz)) == GD_OK) {
     s = gd_table_append_row(t, row, line);
     if (s != GD_OK) {
       s = gdi_errf(err, err_sz, s, "%s:%ld: out of memory", r->L.name, line);
       break;
     }
+    if (r->o.progress) {
+      double f = gdi_lines_fraction(&r->L);
+      if (f >= next_report && f < 1.0) {
+        r->o.progress(r->o.progress_user, f, "reading");
+        next_report = f + 0.005;
+      }
+    }
   }
   gdi_free(row);
   if (s != GD_ERR_NODATA) return s;
+  if (r->o.progress) r->o.progress(r->o.progress_user, 1.0, "reading");
   r->hdr = NULL;
   *out = t;
   return GD_OK;

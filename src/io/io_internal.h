@@ -24,7 +24,12 @@ typedef struct gdiLines {
   size_t len, cap;
   long lineno;        /* 1-based number of the current line */
   const char* name;   /* for messages */
+  double size;        /* bytes of the input (file size when known, else 0) */
+  double consumed;    /* bytes of the input handed out as lines so far */
 } gdiLines;
+
+/* fraction of the input consumed, in [0, 1] (0 when the size is unknown) */
+double gdi_lines_fraction(const gdiLines* L);
 
 /* open a file (GD_ERR_IO "name: cannot open: reason") */
 gdStatus gdi_lines_open(gdiLines* L, const char* path, char* err, size_t err_sz);

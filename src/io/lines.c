@@ -22,7 +22,22 @@ gdStatus gdi_lines_open(gdiLines* L, const char* path, char* err, size_t err_sz)
     return gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", path);
   }
   L->mem = L->rbuf;
+  /* the size, for progress only: a pipe or a file that cannot seek gives 0 */
+  if (fseek(L->f, 0, SEEK_END) == 0) {
+    long sz = ftell(L->f);
+    if (sz > 0) L->size = (double)sz;
+  }
+  if (fseek(L->f, 0, SEEK_SET) != 0) {
+    clearerr(L->f);
+    L->size = 0.0;
+  }
   return GD_OK;
+}
+
+double gdi_lines_fraction(const gdiLines* L) {
+  if (!(L->size > 0.0)) return 0.0;
+  double f = L->consumed / L->size;
+  return f < 1.0 ? f : 1.0;
 }
 
 void gdi_lines_mem(gdiLines* L, const char* data, size_t size, const char* name) {
@@ -30,6 +45,7 @@ void gdi_lines_mem(gdiLines* L, const char* data, size_t size, const char* name)
   L->name = name ? name : "<memory>";
   L->mem = data ? data : "";
   L->mem_len = data ? size : 0;
+  L->size = (double)L->mem_len;
 }
 
 /* append n bytes to the current line, growing it geometrically */
@@ -78,6 +94,7 @@ gdStatus gdi_lines_next(gdiLines* L, int* got, char* err, size_t err_sz) {
     GD_TRY(line_append(L, start, n, err, err_sz));
     have = 1;
     L->mem_pos += n;
+    L->consumed += (double)n;
     if (nl) break;
   }
   if (!have) {
