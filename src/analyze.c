@@ -1125,18 +1125,38 @@ static gdStatus json_gyro_recording(cJSON* root, const gdGaitRecording* rec, con
   return GD_OK;
 }
 
+/* the progress of one input of several: its share [base, base + span] of
+ * the whole, the stage named by the input */
+typedef struct inputSlice {
+  const gdAnalyzeSettings* s;
+  double base, span;
+  const char* name;
+} inputSlice;
+
+static void slice_progress(void* user, double f, const char* stage) {
+  const inputSlice* q = user;
+  (void)stage;
+  if (q->s->progress) q->s->progress(q->s->progress_user, q->base + q->span * f, q->name);
+}
+
 /* a gyroscope CSV or .sto into dir: reading (gait.h), the pipeline, stride length
  * and velocity with the model's segment lengths when there are thigh
  * gyroscopes (human recordings: gd_spatial_human_settings), events.csv,
  * strides.csv and summary.json. Nothing is written when the input fails. */
-static gdStatus run_gyro_file(const gdModel* m, const char* path, const char* dir, gdAnalyzeSummary* sum, char* err,
-                              size_t err_sz) {
+static gdStatus run_gyro_file(const gdModel* m, const char* path, const char* dir, const inputSlice* q,
+                              gdAnalyzeSummary* sum, char* err, size_t err_sz) {
   gdGaitRecording rec;
   gdGaitResult r;
   memset(&r, 0, sizeof r);
   gdSpatial* sp = NULL;
   cJSON* root = NULL;
-  gdStatus st = gd_gait_read(&rec, path, NULL, err, err_sz);
+  /* reading a long CSV is most of the time: its progress is the input's */
+  gdGaitReadOptions ro = gd_gait_read_default_options;
+  if (q->s->progress) {
+    ro.progress = slice_progress;
+    ro.progress_user = (void*)q;
+  }
+  gdStatus st = gd_gait_read(&rec, path, &ro, err, err_sz);
   if (st == GD_ERR_ARG)
     return gdi_errf(err, err_sz, GD_ERR_FORMAT,
                     "%s:1: no time_s column (evenly spaced rows without times: gaitdyn gyro --rate HZ)", path);
@@ -1208,7 +1228,8 @@ static gdStatus run_gyro_file(const gdModel* m, const char* path, const char* di
 
 /* one recorded input file into dir */
 static gdStatus run_file(const gdModel* m, const char* path, const char* dir, const gdAnalyzeSettings* s,
-                         gdAnalyzeSummary* sum, actRow* row, legRes* L, char* err, size_t err_sz) {
+                         const inputSlice* q, gdAnalyzeSummary* sum, actRow* row, legRes* L, char* err,
+                         size_t err_sz) {
   legInput in;
   memset(&in, 0, sizeof in);
   gdFormat fmt = gd_io_format_from_path(path);
@@ -1221,7 +1242,7 @@ static gdStatus run_file(const gdModel* m, const char* path, const char* dir, co
     if (gyro) {
       row->label[0] = 0;
       row->speed = NAN;
-      return run_gyro_file(m, path, dir, sum, err, err_sz);
+      return run_gyro_file(m, path, dir, q, sum, err, err_sz);
     }
   }
   if (fmt == GD_FORMAT_CSV) st = read_csv_kinematics(&in, path, err, err_sz);
@@ -1290,7 +1311,8 @@ gdStatus gd_analyze(const gdModel* m, const char* const* inputs, size_t ninputs,
     if (ninputs == 1) snprintf(dir, sizeof dir, "%s", outdir);
     else snprintf(dir, sizeof dir, "%s/%s", outdir, stem);
     progress(s, (double)i / ninputs, inputs[i]);
-    st = run_file(m, inputs[i], dir, s, sum, &rows[i], &L[2 * i], err, err_sz);
+    inputSlice q = {s, (double)i / ninputs, 0.9 / ninputs, inputs[i]}; /* reading: 90 % of its share */
+    st = run_file(m, inputs[i], dir, s, &q, sum, &rows[i], &L[2 * i], err, err_sz);
     sum->n_inputs++;
   }
   /* the combined demand table, when some input has torques */

@@ -72,6 +72,7 @@ gd_add_test(test_actuator_data)
 gd_add_test(test_filter)
 gd_add_test(test_plot)
 gd_add_test(test_report)
+gd_add_test(test_analyze)
 gd_add_test(test_alloc_failure)
 
 # the installed package builds a project outside the tree
