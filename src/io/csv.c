@@ -150,6 +150,10 @@ static void data_field(gdCsvReader* r, const char* s) {
   if (j >= r->hdr->ncols) return; /* ragged: reported at the end of the row */
   double v = NAN;
   int res = gdi_parse_number(s, &v);
+  if (res == GDI_NUM_OK) {
+    r->row[j] = v;
+    return;
+  }
   /* names and values of a binary file are quoted printable, never raw */
   char name[64];
   gdi_quote_field(name, sizeof name, r->hdr->col[j].name);
