@@ -63,7 +63,7 @@ static void help(FILE* f) {
           "  --flip                with --axis: the axis points the other way (shank mid-swing < 0)\n"
           "  --rate HZ             sample rate when there is no time_s column (or resample to it)\n"
           "  -q, --quiet           no progress bar (drawn on stderr, when it is a terminal,\n"
-          "                        while a CSV is read: 24 h at 100 Hz take about 40 s)\n\n"
+          "                        while a CSV is read: 24 h at 100 Hz take about 14 s)\n\n"
           "output columns (STRIDES.csv):\n"
           "  side, hs_s, to_s, next_hs_s, stride_time_s, stance_s, swing_s, stance_pct, swing_pct,\n"
           "  cadence_steps_min, step_time_s, double_support_s, double_support_pct, stride_length_m,\n"

@@ -2,6 +2,7 @@
  * names, multi-row headers), strict numbers and every error message, the
  * write->read round trip, the row-by-row reader on a large file, the shared
  * real files, and allocation failure. */
+#include <errno.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -9,6 +10,7 @@
 
 #include "gaitdyn/io.h"
 #include "internal.h"
+#include "io/io_internal.h"
 #include "test.h"
 
 static gdTable* rd(const char* text, const gdCsvOptions* o, gdStatus want, const char* msg_part) {
@@ -463,7 +465,88 @@ static void test_progress(void) {
   free(text);
 }
 
+/* the number parser's fast path (src/io/lines.c) against strtod: the same
+ * status for every string and, for numbers, the same bits. The reference is
+ * the strtod rule gdi_parse_number documents. */
+static int ref_parse(const char* s, double* out) {
+  s = gdi_lskip(s);
+  if (*s == '\0' || *s == '\r' || *s == '\n') return GDI_NUM_EMPTY;
+  if (strpbrk(s, "xX")) return GDI_NUM_BAD;
+  char* end = NULL;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end == s) return GDI_NUM_BAD;
+  int range = errno == ERANGE;
+  end = (char*)gdi_lskip(end);
+  while (*end == '\r' || *end == '\n') end++;
+  if (*end != '\0') return GDI_NUM_BAD;
+  *out = v;
+  if (range && isinf(v)) return GDI_NUM_RANGE;
+  if (!isfinite(v)) return GDI_NUM_NONFINITE;
+  return GDI_NUM_OK;
+}
+
+static uint64_t rng_state = 0x9E3779B97F4A7C15ull;
+static unsigned urnd(unsigned n) {
+  rng_state ^= rng_state << 13, rng_state ^= rng_state >> 7, rng_state ^= rng_state << 17;
+  return (unsigned)(rng_state % n);
+}
+
+static int same_parse(const char* s) {
+  double a = 0.0, b = 0.0;
+  int ra = gdi_parse_number(s, &a), rb = ref_parse(s, &b);
+  if (ra != rb) return 0;
+  return ra != GDI_NUM_OK || memcmp(&a, &b, sizeof a) == 0;
+}
+
+static void test_number_fast_path(void) {
+  static const char* const edge[] = {
+      "0", "-0", "+0", "-0.0e5", "1", "1.", ".5", "-.5e-3", "+.5E+3", ".", "-", "+", "e5", "1e", "1e+",
+      "1e-", "1e22", "1e23", "1e-22", "1e-23", "9007199254740992", "9007199254740993",
+      "9007199254740993e-5", "0.1", "0.2", "0.3", "1.7976931348623157e308", "4.9e-324", "1e400",
+      "-1e400", "1e-400", "nan", "inf", "-inf", "0x10", "1e5x", "12.25e-3 ", "3\r\n", "3\n\t",
+      "3 \t\r", "3\r \n", " 42", "1,5", "1..5", "1e5.5", "--1", "+-1", "00000000000000000001.5",
+      "1.0000000000000000000", "123456789012345678", "0.000000000000000000000000001",
+      "-0.1635", "0.2108", "0.0531", "99999999999999999999e-10"};
+  for (size_t i = 0; i < sizeof edge / sizeof *edge; i++)
+    GD_CHECK_MSG(same_parse(edge[i]), "fast path and strtod differ on '%s'", edge[i]);
+  /* random decimals: sign, integer and fraction digits (leading zeros too),
+   * exponent, trailing blanks, now and then a stray character */
+  static const char tail[] = " \t\r\n";
+  char buf[96];
+  int bad = 0, fast_ok = 0;
+  for (int it = 0; it < 2000000 && bad < 5; it++) {
+    size_t k = 0;
+    unsigned r = urnd(4);
+    if (r == 1) buf[k++] = '-';
+    if (r == 2) buf[k++] = '+';
+    unsigned ni = urnd(19), nf = urnd(3) ? urnd(19) : 0;
+    for (unsigned j = 0; j < ni; j++) buf[k++] = (char)('0' + (urnd(4) ? urnd(10) : 0));
+    if (nf || urnd(4) == 0) buf[k++] = '.';
+    for (unsigned j = 0; j < nf; j++) buf[k++] = (char)('0' + urnd(10));
+    if (urnd(3) == 0) {
+      buf[k++] = urnd(2) ? 'e' : 'E';
+      unsigned es = urnd(3);
+      if (es) buf[k++] = es == 1 ? '-' : '+';
+      unsigned ne = urnd(4);
+      for (unsigned j = 0; j < ne; j++) buf[k++] = (char)('0' + urnd(10));
+    }
+    unsigned nt = urnd(4) == 0 ? urnd(3) : 0;
+    for (unsigned j = 0; j < nt; j++) buf[k++] = tail[urnd(4)];
+    if (urnd(50) == 0) buf[urnd((unsigned)k + 1)] = "x.e-+ 5"[urnd(7)];
+    buf[k] = '\0';
+    double v;
+    fast_ok += gdi_parse_number(buf, &v) == GDI_NUM_OK;
+    if (!same_parse(buf)) {
+      bad++;
+      GD_CHECK_MSG(0, "fast path and strtod differ on '%s'", buf);
+    }
+  }
+  GD_CHECK(fast_ok > 500000); /* the generator reaches numbers, not only errors */
+}
+
 int main(void) {
+  test_number_fast_path();
   test_read_basic();
   test_progress();
   test_read_errors();

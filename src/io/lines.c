@@ -1,7 +1,9 @@
 /* gaitdyn io: the line reader and strict number parser shared by the text
  * formats (CSV, .mot/.sto, .trc). */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -128,10 +130,73 @@ const char* gdi_lskip(const char* s) {
   return s;
 }
 
+/* Clinger's fast path (W. D. Clinger, "How to read floating point numbers
+ * accurately", PLDI 1990): a decimal m·10^e with m < 2^53 and |e| <= 22 is
+ * m times or divided by 10^|e|, both exact doubles, so one IEEE operation
+ * gives the correctly rounded value, the one strtod returns. Plain decimals
+ * like "-0.1635" or "12.25e-3" (what instruments and our writers produce)
+ * take this path; everything else (more digits, larger exponents, inf, nan,
+ * hex, malformed text) returns 0 and goes to strtod. Why by hand: strtod was
+ * a third of the time of reading a gyroscope CSV (callgrind), and a C
+ * library for the fast path is not packaged for Debian; equality with strtod,
+ * bit for bit, is tested on random decimals (tests/test_csv). Needs
+ * FLT_EVAL_METHOD 0 (no extended-precision double rounding); else off. */
+static const double pow10_exact[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+static int parse_fast(const char* s, double* out) {
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
+  const char* p = s;
+  int neg = 0;
+  if (*p == '-' || *p == '+') neg = *p++ == '-';
+  uint64_t m = 0;
+  int digits = 0, any = 0, e = 0;
+  for (; *p >= '0' && *p <= '9'; p++, any = 1) {
+    if (m || *p != '0') digits++;
+    m = m * 10 + (uint64_t)(*p - '0');
+    if (digits > 16) return 0;
+  }
+  if (*p == '.') {
+    for (p++; *p >= '0' && *p <= '9'; p++, any = 1) {
+      if (m || *p != '0') digits++;
+      m = m * 10 + (uint64_t)(*p - '0');
+      e--;
+      if (digits > 16) return 0;
+    }
+  }
+  if (!any) return 0;
+  if (*p == 'e' || *p == 'E') {
+    p++;
+    int eneg = 0, ex = 0, edig = 0;
+    if (*p == '-' || *p == '+') eneg = *p++ == '-';
+    for (; *p >= '0' && *p <= '9'; p++, edig++) {
+      if (ex > 1000) return 0;
+      ex = ex * 10 + (*p - '0');
+    }
+    if (!edig) return 0;
+    e += eneg ? -ex : ex;
+  }
+  /* the trailing blanks gdi_parse_number allows: blanks, then line ends */
+  while (*p == ' ' || *p == '\t' || *p == '\r') p++;
+  while (*p == '\r' || *p == '\n') p++;
+  if (*p != '\0' || m > ((uint64_t)1 << 53) || e < -22 || e > 22) return 0;
+  double v = (double)m;
+  v = e < 0 ? v / pow10_exact[-e] : v * pow10_exact[e];
+  *out = neg ? -v : v;
+  return 1;
+#else
+  (void)s;
+  (void)out;
+  return 0;
+#endif
+}
+
 int gdi_parse_number(const char* s, double* out) {
   /* skip blanks; an empty field is reported as such */
   s = gdi_lskip(s);
   if (*s == '\0' || *s == '\r' || *s == '\n') return GDI_NUM_EMPTY;
+  if (parse_fast(s, out)) return GDI_NUM_OK;
   /* refuse hexadecimal numbers, which strtod would accept */
   for (const char* p = s; *p; p++)
     if (*p == 'x' || *p == 'X') return GDI_NUM_BAD;
