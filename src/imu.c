@@ -38,6 +38,7 @@ const char* gd_imu_sign_method_str(gdSignMethod m) {
     case GD_SIGN_GIVEN: return "given";
     case GD_SIGN_SKEW: return "skew";
     case GD_SIGN_PARTNER: return "partner";
+    case GD_SIGN_SKEW_FOOT: return "skew-foot";
   }
   return "?";
 }
@@ -219,16 +220,18 @@ gdStatus gd_imu_axis_pca(gdImuAxis* res, const double* xyz, size_t n, double rat
 /* ======================================================================== */
 /* sign */
 
-gdStatus gd_imu_axis_sign_shank(gdImuAxis* a, const double* xyz, size_t n, double rate_hz,
-                                double* skew) {
+/* sign by the third moment of the projected rate in 0.3 Hz - lowpass_hz */
+static gdStatus sign_skew(gdImuAxis* a, const double* xyz, size_t n, double rate_hz, double lowpass_hz,
+                          gdSignMethod method, double* skew) {
   if (!a || !xyz || !(rate_hz > 0) || n < 3) return GD_ERR_ARG;
   double* w = gdi_malloc(n * sizeof *w);
   if (!w) return GD_ERR_NOMEM;
   gd_imu_project(w, xyz, n, a->axis, NULL);
 
-  /* keep the stride fundamental and harmonics: 0.3 Hz high-pass, 8 Hz low-pass */
+  /* keep the stride fundamental and (some) harmonics: 0.3 Hz high-pass, then the low-pass */
   gdStatus st = gd_filter_zerolag(w, w, n, GD_HIGHPASS, 2, 0.3, rate_hz);
-  if (st == GD_OK && 8.0 < 0.45 * rate_hz) st = gd_filter_zerolag(w, w, n, GD_LOWPASS, 2, 8.0, rate_hz);
+  if (st == GD_OK && lowpass_hz < 0.45 * rate_hz)
+    st = gd_filter_zerolag(w, w, n, GD_LOWPASS, 2, lowpass_hz, rate_hz);
   if (st != GD_OK) {
     gdi_free(w);
     return st;
@@ -246,9 +249,19 @@ gdStatus gd_imu_axis_sign_shank(gdImuAxis* a, const double* xyz, size_t n, doubl
   double g = m2 > 0 ? m3 / pow(m2, 1.5) : 0.0;
   if (g < 0)
     for (int k = 0; k < 3; k++) a->axis[k] = -a->axis[k];
-  a->sign_method = GD_SIGN_SKEW;
+  a->sign_method = method;
   if (skew) *skew = fabs(g);
   return GD_OK;
+}
+
+gdStatus gd_imu_axis_sign_shank(gdImuAxis* a, const double* xyz, size_t n, double rate_hz,
+                                double* skew) {
+  return sign_skew(a, xyz, n, rate_hz, 8.0, GD_SIGN_SKEW, skew);
+}
+
+gdStatus gd_imu_axis_sign_foot(gdImuAxis* a, const double* xyz, size_t n, double rate_hz,
+                               double* skew) {
+  return sign_skew(a, xyz, n, rate_hz, 2.0, GD_SIGN_SKEW_FOOT, skew);
 }
 
 gdStatus gd_imu_axis_sign_partner(gdImuAxis* a, const double* xyz, const double* w_shank,

@@ -120,6 +120,70 @@ static void test_pca_sign(void) {
   GD_CHECK_EQ_INT(gd_imu_axis_pca(&(gdImuAxis){0}, xyz, 50, rate, NULL), GD_ERR_ARG);
 }
 
+/* foot-like sagittal rate over a stride of 1.1 s from heel strike, shaped
+ * after the mean stride of the real foot IMUs of docs/gyro.md §3.2 (raised
+ * cosines, rad/s): the foot slap after contact (-3.8, half-width 0.05 of the
+ * stride), still in stance, the push-off valley before toe-off (-7 at 62 %,
+ * half-width 0.08) and the swing lobe (at 85 %, half-width 0.14), scaled so
+ * that the rotations cancel over the stride (a periodic angle). Its 0.3-8 Hz
+ * skewness is negative (-0.13) and its 0.3-2 Hz skewness positive (+0.51),
+ * as on the real feet (-0.26..-0.11 and +0.31..+0.65). */
+static double bump(double p, double c, double h) {
+  double d = fabs(p - c);
+  return d < h ? 0.5 * (1 + cos(M_PI * d / h)) : 0.0;
+}
+static double foot_raw(double p, double ks) {
+  return -3.8 * bump(p, 0.06, 0.05) - 7.0 * bump(p, 0.62, 0.08) + ks * 4.2 * bump(p, 0.85, 0.14);
+}
+static double foot_rate(double t) {
+  static double ks = NAN;
+  if (isnan(ks)) {
+    double a = 0, b = 0;
+    for (int q = 0; q < 100000; q++) a += foot_raw((q + 0.5) / 100000, 0.0), b += foot_raw((q + 0.5) / 100000, 1.0);
+    ks = -a / (b - a);
+  }
+  double p = fmod(t / 1.1, 1.0);
+  if (p < 0) p += 1;
+  return foot_raw(p, ks);
+}
+
+static void test_foot_sign(void) {
+  /* the shank rule turns a foot the wrong way (the valley dominates the
+   * 0.3-8 Hz skewness); the foot rule (0.3-2 Hz) gets it right, in 30
+   * random orientations */
+  enum { N = 3000 };
+  static double xyz[3 * N];
+  double rate = 100;
+  int wrong_foot = 0, wrong_shank_rule = 0;
+  for (int r = 0; r < 30; r++) {
+    double v[3] = {M_PI * (2 * urand() - 1), M_PI * (2 * urand() - 1), M_PI * (2 * urand() - 1)};
+    double R[9];
+    gd_virtual_imu_rotation(R, v);
+    double a[3] = {R[2], R[5], R[8]};
+    for (int i = 0; i < N; i++) {
+      double t = i / rate;
+      double ws[3] = {0.4 * sin(2 * M_PI * 1.7 * t + 0.3), 0.3 * sin(2 * M_PI * 0.45 * t), foot_rate(t)};
+      for (int k = 0; k < 3; k++)
+        xyz[3 * i + k] = R[3 * k] * ws[0] + R[3 * k + 1] * ws[1] + R[3 * k + 2] * ws[2] + 0.01 * nrand();
+    }
+    gdImuAxis ax, bx;
+    GD_CHECK_EQ_INT(gd_imu_axis_pca(&ax, xyz, N, rate, NULL), GD_OK);
+    bx = ax;
+    double g = 0;
+    GD_CHECK_EQ_INT(gd_imu_axis_sign_foot(&ax, xyz, N, rate, &g), GD_OK);
+    GD_CHECK_EQ_INT(ax.sign_method, GD_SIGN_SKEW_FOOT);
+    GD_CHECK(g > 0.1);
+    GD_CHECK_EQ_INT(gd_imu_axis_sign_shank(&bx, xyz, N, rate, NULL), GD_OK);
+    wrong_foot += ax.axis[0] * a[0] + ax.axis[1] * a[1] + ax.axis[2] * a[2] < 0;
+    wrong_shank_rule += bx.axis[0] * a[0] + bx.axis[1] * a[1] + bx.axis[2] * a[2] < 0;
+  }
+  printf("foot sign: wrong %d of 30 by the foot rule, %d of 30 by the shank rule\n", wrong_foot,
+         wrong_shank_rule);
+  GD_CHECK_EQ_INT(wrong_foot, 0);
+  GD_CHECK_EQ_INT(wrong_shank_rule, 30);
+  GD_CHECK_EQ_INT(gd_imu_axis_sign_foot(NULL, xyz, N, rate, NULL), GD_ERR_ARG);
+}
+
 static void test_partner_sign(void) {
   enum { N = 1000 };
   static double xyz[3 * N], w[N];
@@ -235,6 +299,7 @@ static void test_alloc_failure(void) {
 }
 
 int main(void) {
+  test_foot_sign();
   test_resample();
   test_pca_sign();
   test_partner_sign();

@@ -97,8 +97,14 @@ typedef struct gdEventSettings {
   double max_swing;       /* s, maximal TO->HS (1.5 s) */
 } gdEventSettings;
 
-/* Defaults (values and sources in the field comments above). */
+/* Defaults (values and sources in the field comments above): shank sensors. */
 GD_API extern const gdEventSettings gd_events_default_settings;
+
+/* Foot sensors: the defaults with hs_zero_crossing = 1 (the contact comes
+ * before the foot-slap rotation) and TO at the pre-swing valley; on the real
+ * foot IMUs of docs/gyro.md §3.2 IC within 5.3 ms, TC within 9.8 ms (mean
+ * absolute error against motion capture). */
+GD_API extern const gdEventSettings gd_events_foot_settings;
 
 /* An upper bound of the number of events the detector can return for n
  * samples at rate_hz with the given settings (3 per minimal MS interval + 3). */

@@ -28,7 +28,8 @@ typedef enum gdAxisMethod {
 typedef enum gdSignMethod {
   GD_SIGN_GIVEN = 0, /* explicit (user) */
   GD_SIGN_SKEW,      /* shank: mid-swing peak is the largest positive excursion */
-  GD_SIGN_PARTNER    /* thigh: positively correlated with the shank of the same leg */
+  GD_SIGN_PARTNER,   /* thigh (foot): positively correlated with the shank of the same leg */
+  GD_SIGN_SKEW_FOOT  /* foot alone: the swing lobe dominates the 0.3-2 Hz rate */
 } gdSignMethod;
 
 /* How the bias was found. */
@@ -101,12 +102,24 @@ GD_API gdStatus gd_imu_axis_pca(gdImuAxis* res, const double* xyz, size_t n, dou
 GD_API gdStatus gd_imu_axis_hinge(gdImuAxis* thigh, gdImuAxis* shank, const double* thigh_xyz,
                                   const double* shank_xyz, size_t n, const gdImuSettings* s);
 
-/* Sign a shank axis so that mid-swing is positive: the projected, 0.3-3 Hz
+/* Sign a shank axis so that mid-swing is positive: the projected, 0.3-8 Hz
  * band-limited rate has its largest excursions positive (third moment > 0:
  * the swing peak is tall and short, the stance rotation long and shallow).
  * Sets sign_method = GD_SIGN_SKEW. Returns the skewness in *skew (nullable). */
 GD_API gdStatus gd_imu_axis_sign_shank(gdImuAxis* a, const double* xyz, size_t n, double rate_hz,
                                        double* skew);
+
+/* Sign a foot axis (no shank on its leg) so that mid-swing is positive (toe
+ * up / forward rotation, as the shank): the third moment of the projected
+ * rate band-limited to 0.3-2 Hz is positive. In the 0.3-8 Hz band of the
+ * shank rule a foot comes out the wrong way: its pre-swing plantarflexion
+ * valley is taller than its swing peak, but it lasts about 0.15 s against
+ * the swing's 0.35 s, so below 2 Hz the swing lobe dominates. Checked on 11
+ * feet (docs/gyro.md §3.2: two real foot IMUs, nine marker-derived feet of
+ * five subjects): skewness +0.31 to +0.76 in this band, −0.26 to +0.21 in the
+ * shank's. Sets sign_method = GD_SIGN_SKEW_FOOT; *skew (nullable). */
+GD_API gdStatus gd_imu_axis_sign_foot(gdImuAxis* a, const double* xyz, size_t n, double rate_hz,
+                                      double* skew);
 
 /* Sign a thigh axis so that its projected rate correlates positively with
  * the (already signed) shank rate w_shank[n] of the same leg. Sets
