@@ -26,7 +26,7 @@
 #define MAX_GAP_S 0.1 /* s, longest NaN run that is interpolated */
 
 static const char* side_name[2] = {"left", "right"};
-static const char* seg_name[2] = {"thigh", "shank"};
+static const char* seg_name[GD_NSEG] = {"thigh", "shank", "foot"};
 
 static void help(FILE* f) {
   fprintf(f,
@@ -34,22 +34,26 @@ static void help(FILE* f) {
           "                    [--thigh-length M --shank-length M | --height M]\n"
           "                    [--axis x|y|z [--flip]] [--rate HZ] [-q]\n\n"
           "Gait events (heel strike HS, toe-off TO, mid-swing MS), temporal parameters and\n"
-          "stride length/velocity from shank (and thigh) gyroscopes of one or both legs.\n"
+          "stride length/velocity from shank (and thigh) gyroscopes of one or both legs;\n"
+          "events also from foot gyroscopes (on the shoe or instep).\n"
           "IN is a CSV, or an OpenSim/OpenSense .sto (or .mot) of IMU angular velocities.\n\n"
           "input columns (CSV, units in the names):\n"
           "  time_s                                  sample times, s (uneven: resampled);\n"
           "                                          or give --rate HZ for evenly spaced rows\n"
-          "  {left,right}_{thigh,shank}_gyr_{x,y,z}_{dps|rad_s}\n"
+          "  {left,right}_{thigh,shank,foot}_gyr_{x,y,z}_{dps|rad_s}\n"
           "                                          angular rate, deg/s or rad/s; one or both\n"
-          "                                          legs; shank required, thigh optional (needed\n"
-          "                                          for stride length); 1-3 axes per sensor\n"
-          "  {left,right}_{thigh,shank}_acc_{x,y,z}_m_s2   accepted, not used\n"
+          "                                          legs; a shank or a foot required; thigh and\n"
+          "                                          shank give stride length; 1-3 axes per sensor\n"
+          "                                          (with a foot, the leg's events come from the\n"
+          "                                          foot: docs/gyro.md section 3.2)\n"
+          "  {left,right}_{thigh,shank,foot}_acc_{x,y,z}_m_s2   accepted, not used\n"
           "  NaN runs up to %.1f s are interpolated; longer ones are an error.\n\n"
           "input as OpenSim .sto (.mot):\n"
           "  DataType=Vec3 (OpenSense IMU angular velocities, e.g. <base>_angular_velocity.sto):\n"
           "    time, then one x,y,z cell per IMU, rad/s; IMUs femur_r|l_imu -> thigh,\n"
-          "    tibia_r|l_imu -> shank (also thigh_*, shank_*, right_*/left_*, with or without\n"
-          "    _imu, any case); other IMUs are ignored (noted on stderr)\n"
+          "    tibia_r|l_imu -> shank, calcn_r|l_imu -> foot (also thigh_*, shank_*, foot_*,\n"
+          "    right_*/left_*, with or without _imu, any case); other IMUs are ignored\n"
+          "    (noted on stderr)\n"
           "  scalar columns: time, then the CSV column names above\n"
           "  DataType=Quaternion (orientations) and accelerations files are refused.\n\n"
           "options:\n"
@@ -191,7 +195,7 @@ static cJSON* summary_json(const char* in, const char* in_note, const gdGaitResu
   cJSON_AddNumberToObject(root, "still_s", r->still_s);
   cJSON* sens = cJSON_AddArrayToObject(root, "sensors");
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       const gdGaitSensor* S = &r->sensor[s][g];
       if (!S->present || !r->w[s][g]) continue;
       cJSON* o = cJSON_CreateObject();
@@ -215,6 +219,7 @@ static cJSON* summary_json(const char* in, const char* in_note, const gdGaitResu
     if (!c[0] && !c[1] && !c[2]) continue;
     cJSON* o = cJSON_AddObjectToObject(ev, side_name[s]);
     for (int t = 0; t < 3; t++) cJSON_AddNumberToObject(o, gd_events_type_str((gdEventType)t), c[t]);
+    if (r->event_segment[s]) cJSON_AddStringToObject(o, "sensor", seg_name[r->event_segment[s]]);
   }
   cJSON_AddNumberToObject(root, "strides", (double)r->nst);
   cJSON_AddNumberToObject(root, "bouts", r->nbout);
@@ -243,7 +248,7 @@ static cJSON* summary_json(const char* in, const char* in_note, const gdGaitResu
 static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char* sl_note) {
   printf("sensors:\n");
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       const gdGaitSensor* S = &r->sensor[s][g];
       if (!S->present || !r->w[s][g]) continue;
       printf("  %-5s %-5s axis (%+.3f %+.3f %+.3f) by %s, sign by %s, bias (%+.2f %+.2f %+.2f) deg/s by %s\n",
@@ -252,6 +257,8 @@ static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char
              S->bias[0] * 180 / M_PI, S->bias[1] * 180 / M_PI, S->bias[2] * 180 / M_PI,
              gd_imu_bias_method_str(S->bias_method));
     }
+  for (int s = 0; s < 2; s++)
+    if (r->event_segment[s] == GD_FOOT) printf("  %-5s events from the foot (foot rules)\n", side_name[s]);
   printf("strides: %zu (bouts %d, turn strides %zu, still %.1f s)\n", r->nst, r->nbout, r->n_turn, r->still_s);
   if (sl_note) printf("stride length: %s\n", sl_note);
   printf("%-20s %-6s %10s %10s %8s %5s\n", "parameter", "side", "mean", "SD", "CV_%", "n");
@@ -381,8 +388,8 @@ int gd_cmd_gyro(int argc, char** argv) {
   st = gd_gait_analyze(&r, gi, NULL);
   if (st == GD_ERR_NODATA) {
     fprintf(stderr,
-            "%s: %s: no walking found: no mid-swing peak of the shank rate above 50 deg/s "
-            "(standing still, or the sensor is not on the shank?)\n",
+            "%s: %s: no walking found: no mid-swing peak of the shank or foot rate above 50 deg/s "
+            "(standing still, or the sensor is not on the shank or foot?)\n",
             CMD, in);
     goto done;
   }

@@ -5,7 +5,8 @@
  * rate.
  *
  * Input layout (all multi-byte values little-endian):
- *   byte 0   rate: 20 + 480·b/255 Hz
+ *   byte 0   rate: 20 + 480·b/255 Hz; an odd b puts each leg's event sensor on
+ *            the foot instead of the shank (its thigh, if any, then has no shank)
  *   byte 1   bits 0-1 legs (0, 3: both; 1 left; 2 right), bit 2 left thigh,
  *            bit 3 right thigh, bits 4-5 axes per sensor (0: 3), bit 6 axis
  *            given, bit 7 flip the given axis
@@ -15,8 +16,8 @@
  *            non-finite sample (NaN, or +Inf when the repeat byte is odd)
  *   byte 3   the sample block is repeated 1 + b times (a short input makes a
  *            long, periodic recording), at most GD_FUZZ_MAX_N samples
- *   then     samples: per sample, per sensor (left thigh, left shank, right
- *            thigh, right shank; present ones only), per axis present, an
+ *   then     samples: per sample, per sensor (left thigh, left shank or foot,
+ *            right thigh, right shank or foot; present ones only), per axis present, an
  *            int16 scaled to ±1000 deg/s.
  * Properties: a refusal has a status text and leaves the result zeroed
  * (ASan reports anything left allocated); GD_ERR_ARG only for a recording
@@ -47,14 +48,14 @@
 /* one decoded recording */
 typedef struct {
   gdGaitInput in;
-  double* buf[2][2];
+  double* buf[2][GD_NSEG];
   int nonfinite; /* a NaN or Inf was put in */
   int hinge, method, human;
 } FuzzRec;
 
 static void rec_free(FuzzRec* f) {
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) free(f->buf[s][g]);
+    for (int g = 0; g < GD_NSEG; g++) free(f->buf[s][g]);
   memset(f, 0, sizeof *f);
 }
 
@@ -68,7 +69,10 @@ static int decode(FuzzRec* f, const uint8_t* d, size_t size) {
   if (legs == 0) legs = 3;
   int naxes = (d[1] >> 4) & 3;
   if (naxes == 0) naxes = 3;
-  int present[2][2] = {{(legs & 1) && (d[1] & 4), legs & 1}, {(legs & 2) && (d[1] & 8), (legs & 2) != 0}};
+  int ev = d[0] & 1 ? GD_FOOT : GD_SHANK; /* the event sensor of each leg */
+  int present[2][GD_NSEG] = {{0}};
+  present[0][GD_THIGH] = (legs & 1) && (d[1] & 4), present[0][ev] = legs & 1;
+  present[1][GD_THIGH] = (legs & 2) && (d[1] & 8), present[1][ev] = (legs & 2) != 0;
   in->axis_given = (d[1] >> 6) & 1;
   int ax = d[2] & 3;
   if (ax == 3) ax = 2;
@@ -79,7 +83,7 @@ static int decode(FuzzRec* f, const uint8_t* d, size_t size) {
   in->t0 = (d[2] & 64) ? 1000.0 : 0.0;
   int nsens = 0;
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) nsens += present[s][g];
+    for (int g = 0; g < GD_NSEG; g++) nsens += present[s][g];
   size_t row = (size_t)nsens * (size_t)naxes * 2;
   size_t nblock = (size_t)(size - 4) / row;
   if (nblock == 0) return 0;
@@ -88,7 +92,7 @@ static int decode(FuzzRec* f, const uint8_t* d, size_t size) {
   in->n = n;
   const uint8_t* p = d + 4;
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       if (!present[s][g]) continue;
       f->buf[s][g] = calloc(3 * n, sizeof(double));
       GD_FUZZ_REQUIRE(f->buf[s][g] != NULL);
@@ -98,7 +102,7 @@ static int decode(FuzzRec* f, const uint8_t* d, size_t size) {
   /* sensor slot within a row: the present sensors in [s][g] order */
   int slot = 0;
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       if (!present[s][g]) continue;
       for (size_t i = 0; i < n; i++) {
         const uint8_t* q = p + (i % nblock) * row + (size_t)slot * (size_t)naxes * 2;
@@ -111,7 +115,7 @@ static int decode(FuzzRec* f, const uint8_t* d, size_t size) {
     }
   if (d[2] & 128) { /* one non-finite sample in the first present sensor */
     for (int s = 0; s < 2 && !f->nonfinite; s++)
-      for (int g = 0; g < 2 && !f->nonfinite; g++)
+      for (int g = 0; g < GD_NSEG && !f->nonfinite; g++)
         if (f->buf[s][g]) {
           f->buf[s][g][3 * ((size_t)d[3] * 97 % n)] = (d[3] & 1) ? INFINITY : NAN;
           f->nonfinite = 1;
@@ -130,8 +134,9 @@ static int same_d(const double* a, const double* b, size_t n) {
 static void check_same(const gdGaitResult* a, const gdGaitResult* b) {
   GD_FUZZ_REQUIRE(a->n == b->n && a->nev == b->nev && a->nst == b->nst && a->nbout == b->nbout);
   GD_FUZZ_REQUIRE(a->n_turn == b->n_turn && a->still_s == b->still_s);
+  GD_FUZZ_REQUIRE(a->event_segment[0] == b->event_segment[0] && a->event_segment[1] == b->event_segment[1]);
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       const gdGaitSensor *x = &a->sensor[s][g], *y = &b->sensor[s][g];
       GD_FUZZ_REQUIRE(x->present == y->present && x->bias_method == y->bias_method && x->n_still == y->n_still);
       GD_FUZZ_REQUIRE(same_d(x->axis.axis, y->axis.axis, 3) && same_d(x->bias, y->bias, 3));
@@ -169,12 +174,16 @@ static void check_result(const gdGaitResult* r, const FuzzRec* f) {
   GD_FUZZ_REQUIRE(r->n == in->n && r->t0 == in->t0 && r->rate_hz == in->rate_hz);
   GD_FUZZ_REQUIRE(r->nev > 0 && r->ev);
   GD_FUZZ_REQUIRE(isfinite(r->still_s) && r->still_s >= 0 && r->still_s <= (double)in->n * dt + 1e-9);
-  /* sensors: present as given; a leg with a shank has unit axes, finite bias and rates */
+  /* sensors: present as given (a thigh only with its shank); a leg with a
+   * shank or a foot has unit axes, finite bias and rates, and its events
+   * from the foot if it has one */
   for (int s = 0; s < 2; s++) {
-    int leg = in->gyro[s][GD_SHANK] != NULL;
-    for (int g = 0; g < 2; g++) {
+    int leg = in->gyro[s][GD_SHANK] != NULL || in->gyro[s][GD_FOOT] != NULL;
+    int want = in->gyro[s][GD_FOOT] ? GD_FOOT : in->gyro[s][GD_SHANK] ? GD_SHANK : 0;
+    GD_FUZZ_REQUIRE(r->event_segment[s] == want);
+    for (int g = 0; g < GD_NSEG; g++) {
       const gdGaitSensor* G = &r->sensor[s][g];
-      int here = in->gyro[s][g] != NULL && leg;
+      int here = in->gyro[s][g] != NULL && leg && (g != GD_THIGH || in->gyro[s][GD_SHANK]);
       GD_FUZZ_REQUIRE(G->present == here);
       GD_FUZZ_REQUIRE(!r->w[s][g] == !here);
       if (!here) continue;
@@ -194,7 +203,7 @@ static void check_result(const gdGaitResult* r, const FuzzRec* f) {
   for (size_t i = 0; i < r->nev; i++) {
     const gdEvent* e = &r->ev[i];
     GD_FUZZ_REQUIRE(e->side == GD_LEFT || e->side == GD_RIGHT);
-    GD_FUZZ_REQUIRE(in->gyro[e->side][GD_SHANK] != NULL);
+    GD_FUZZ_REQUIRE(in->gyro[e->side][GD_SHANK] != NULL || in->gyro[e->side][GD_FOOT] != NULL);
     GD_FUZZ_REQUIRE(e->type == GD_EVENT_HS || e->type == GD_EVENT_TO || e->type == GD_EVENT_MS);
     GD_FUZZ_REQUIRE(isfinite(e->time) && e->time >= in->t0 - dt && e->time <= tend + dt);
     GD_FUZZ_REQUIRE(e->index >= 0 && (size_t)e->index < in->n);
@@ -225,8 +234,9 @@ static void check_result(const gdGaitResult* r, const FuzzRec* f) {
                     has_event(r, x->side, GD_EVENT_HS, x->next_hs_time));
     GD_FUZZ_REQUIRE(x->bout >= 0 && x->bout < r->nbout);
     turns += (x->flags & GD_STRIDE_TURN) != 0;
-    /* net rotation: NaN without a 3-axis shank */
-    if (in->naxes[x->side][GD_SHANK] < 3) GD_FUZZ_REQUIRE(isnan(r->net_rot[j]) && !(x->flags & GD_STRIDE_TURN));
+    /* net rotation: NaN without a 3-axis shank or foot */
+    if (in->naxes[x->side][GD_SHANK] < 3 && in->naxes[x->side][GD_FOOT] < 3)
+      GD_FUZZ_REQUIRE(isnan(r->net_rot[j]) && !(x->flags & GD_STRIDE_TURN));
     else GD_FUZZ_REQUIRE(isfinite(r->net_rot[j]) && r->net_rot[j] >= 0);
     /* temporal parameters */
     const gdTemporal* t = &r->tp[j];
@@ -301,10 +311,10 @@ static void check_spatial(const gdGaitResult* r, const FuzzRec* f) {
   free(sp2);
 }
 
-/* the streaming detector over each projected shank rate */
+/* the streaming detector over each projected shank (or foot) rate */
 static void check_stream(const gdGaitResult* r, int nonfinite_at) {
   for (int s = 0; s < 2; s++) {
-    const double* w = r->w[s][GD_SHANK];
+    const double* w = r->w[s][GD_SHANK] ? r->w[s][GD_SHANK] : r->w[s][GD_FOOT];
     if (!w) continue;
     gdEventStreamSettings es = gd_events_stream_default_settings;
     es.rate_hz = r->rate_hz;
@@ -391,8 +401,10 @@ static void put16(FILE* o, double w) {
   fputc(u >> 8, o);
 }
 
-/* one seed: rate byte, layout, options, repeat 0; all four sensors, naxes axes */
-static void write_seed(const char* dir, const char* name, const gdSynthSettings* ss, int naxes, uint8_t b2) {
+/* one seed: rate byte (odd: the shank rates go in as foot sensors), layout,
+ * options, repeat 0; all four sensors, naxes axes */
+static void write_seed(const char* dir, const char* name, const gdSynthSettings* ss, int naxes, uint8_t b2,
+                       int foot) {
   gdSynthTrial tr;
   if (gd_synth_walk(&tr, ss) != GD_OK) return;
   char path[4096];
@@ -400,7 +412,7 @@ static void write_seed(const char* dir, const char* name, const gdSynthSettings*
   FILE* o = fopen(path, "wb");
   if (o) {
     double b0 = (ss->rate_hz - 20.0) * 255.0 / 480.0;
-    fputc((int)lround(b0), o);
+    fputc(((int)lround(b0) & ~1) | (foot ? 1 : 0), o);
     fputc(3 | 4 | 8 | ((naxes & 3) << 4), o);
     fputc(b2, o);
     fputc(0, o);
@@ -433,13 +445,15 @@ int LLVMFuzzerInitialize(int* argc, char*** argv) {
     ss.noise.gyro_noise = 0.02, ss.noise.gyro_bias = 0.02;
     char name[64];
     snprintf(name, sizeof name, "synth-%.1f-3axis", speeds[k]);
-    write_seed(dir, name, &ss, 3, (uint8_t)(k << 3));
+    write_seed(dir, name, &ss, 3, (uint8_t)(k << 3), 0);
+    snprintf(name, sizeof name, "synth-%.1f-3axis-foot", speeds[k]);
+    write_seed(dir, name, &ss, 3, (uint8_t)(k << 3), 1);
     gdSynthSettings sh = gd_synth_human_settings;
     sh.speed = speeds[k];
     sh.rate_hz = rates[(k + 1) % 3];
     sh.n_strides = 8;
     snprintf(name, sizeof name, "synth-%.1f-human-1axis", speeds[k]);
-    write_seed(dir, name, &sh, 1, (uint8_t)(32 | (k << 3)));
+    write_seed(dir, name, &sh, 1, (uint8_t)(32 | (k << 3)), 0);
   }
   exit(0);
 }

@@ -1071,13 +1071,14 @@ static gdStatus json_gyro_recording(cJSON* root, const gdGaitRecording* rec, con
   json_num(root, "duration_s", (double)r->n / r->rate_hz);
   json_num(root, "still_s", r->still_s);
   cJSON* sens = cJSON_AddArrayToObject(root, "sensors");
+  static const char* const seg_name[GD_NSEG] = {"thigh", "shank", "foot"};
   for (int side = 0; side < 2; side++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       const gdGaitSensor* S = &r->sensor[side][g];
       if (!S->present || !r->w[side][g]) continue;
       cJSON* o = cJSON_CreateObject();
       char nm[32];
-      snprintf(nm, sizeof nm, "%s_%s", side_name[side], g == GD_THIGH ? "thigh" : "shank");
+      snprintf(nm, sizeof nm, "%s_%s", side_name[side], seg_name[g]);
       cJSON_AddStringToObject(o, "sensor", nm);
       cJSON_AddItemToObject(o, "axis", cJSON_CreateDoubleArray(S->axis.axis, 3));
       cJSON_AddStringToObject(o, "axis_method", gd_imu_axis_method_str(S->axis.method));
@@ -1094,6 +1095,7 @@ static gdStatus json_gyro_recording(cJSON* root, const gdGaitRecording* rec, con
     if (!c[0] && !c[1] && !c[2]) continue;
     cJSON* o = cJSON_AddObjectToObject(ev, side_name[side]);
     for (int t = 0; t < 3; t++) cJSON_AddNumberToObject(o, gd_events_type_str((gdEventType)t), c[t]);
+    if (r->event_segment[side]) cJSON_AddStringToObject(o, "sensor", seg_name[r->event_segment[side]]);
   }
   cJSON_AddNumberToObject(root, "strides", (double)r->nst);
   cJSON_AddNumberToObject(root, "bouts", r->nbout);
@@ -1164,8 +1166,8 @@ static gdStatus run_gyro_file(const gdModel* m, const char* path, const char* di
   st = gd_gait_analyze(&r, &rec.in, NULL);
   if (st == GD_ERR_NODATA)
     gdi_errf(err, err_sz, st,
-             "%s: no walking found: no mid-swing peak of the shank rate above 50 deg/s (standing still, or the "
-             "sensor is not on the shank?)", path);
+             "%s: no walking found: no mid-swing peak of the shank or foot rate above 50 deg/s (standing still, or the "
+             "sensor is not on the shank or foot?)", path);
   else if (st != GD_OK)
     gdi_errf(err, err_sz, st, "%s: gait analysis failed: %s", path, gd_status_str(st));
   else if (r.nst == 0)

@@ -20,7 +20,7 @@ const gdGaitSettings gd_gait_default_settings = {
 void gd_gait_free(gdGaitResult* r) {
   if (!r) return;
   for (int a = 0; a < 2; a++)
-    for (int b = 0; b < 2; b++) gdi_free(r->w[a][b]);
+    for (int b = 0; b < GD_NSEG; b++) gdi_free(r->w[a][b]);
   gdi_free(r->ev);
   gdi_free(r->st);
   gdi_free(r->tp);
@@ -106,29 +106,43 @@ static gdStatus sort_events(gdEvent** ev, size_t nev, size_t nl) {
   return GD_OK;
 }
 
+/* the sensor a leg's events come from: the foot when there is one (its
+ * contact events are sharper, docs/gyro.md §3.2), else the shank; -1 none */
+static int event_segment(const gdGaitInput* in, int side) {
+  if (in->gyro[side][GD_FOOT]) return GD_FOOT;
+  if (in->gyro[side][GD_SHANK]) return GD_SHANK;
+  return -1;
+}
+
+/* |a·b| > cos 45° */
+static int within_45(const double* a, const double* b) {
+  return fabs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) > 0.7071;
+}
+
 gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSettings* s) {
   if (!r || !in) return GD_ERR_ARG;
   memset(r, 0, sizeof *r);
   if (!s) s = &gd_gait_default_settings;
   const gdImuSettings* is = s->imu ? s->imu : &gd_imu_default_settings;
-  const gdEventSettings* es = s->events ? s->events : &gd_events_default_settings;
+  const gdEventSettings* es_shank = s->events ? s->events : &gd_events_default_settings;
+  const gdEventSettings* es_foot = s->foot_events ? s->foot_events : &gd_events_foot_settings;
   const gdTemporalSettings* ts = s->temporal ? s->temporal : &gd_temporal_default_settings;
   size_t n = in->n;
   double rate = in->rate_hz;
   if (!(rate > 0) || (double)n < 2.0 * rate) return GD_ERR_ARG;
-  if (!in->gyro[GD_LEFT][GD_SHANK] && !in->gyro[GD_RIGHT][GD_SHANK]) return GD_ERR_ARG;
+  if (event_segment(in, GD_LEFT) < 0 && event_segment(in, GD_RIGHT) < 0) return GD_ERR_ARG;
   r->n = n, r->t0 = in->t0, r->rate_hz = rate;
-  /* still-window bias of the sensors of legs with a shank, and the check
-   * that every input is finite, in one pass over each recording (NaN and
-   * Inf survive a sum of x·0: Inf − Inf is NaN) */
+  /* still-window bias of the sensors of legs with a shank or a foot, and
+   * the check that every input is finite, in one pass over each recording
+   * (NaN and Inf survive a sum of x·0: Inf − Inf is NaN) */
   gdStatus bias_err = GD_OK;
   int finite_all = 1;
   for (int side = 0; side < 2; side++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       const double* x = in->gyro[side][g];
       if (!x) continue;
       int fin = 0, checked = 0;
-      if (in->gyro[side][GD_SHANK]) {
+      if (event_segment(in, side) >= 0) {
         gdGaitSensor* G = &r->sensor[side][g];
         gdStatus b = gdi_imu_bias_stationary(G->bias, &G->n_still, &fin, x, n, rate, is);
         if (b == GD_OK) G->bias_method = GD_BIAS_STATIONARY;
@@ -163,10 +177,12 @@ gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
     st = GD_ERR_NOMEM;
     goto fail;
   }
-  /* room for the events of every leg with a shank at once (no growth and
-   * copy between the legs) */
-  cap = (size_t)(in->gyro[GD_LEFT][GD_SHANK] != NULL) + (size_t)(in->gyro[GD_RIGHT][GD_SHANK] != NULL);
-  cap *= gd_events_capacity(n, rate, es);
+  /* room for the events of every leg with an event sensor at once (no
+   * growth and copy between the legs) */
+  for (int side = 0; side < 2; side++) {
+    int e = event_segment(in, side);
+    if (e >= 0) cap += gd_events_capacity(n, rate, e == GD_FOOT ? es_foot : es_shank);
+  }
   r->ev = gdi_malloc(cap * sizeof *r->ev);
   if (!r->ev) {
     st = GD_ERR_NOMEM;
@@ -176,22 +192,34 @@ gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
   for (int side = 0; side < 2; side++) {
     const double* th = in->gyro[side][GD_THIGH];
     const double* sh = in->gyro[side][GD_SHANK];
+    const double* ft = in->gyro[side][GD_FOOT];
     gdGaitSensor* S = &r->sensor[side][GD_SHANK];
     gdGaitSensor* T = &r->sensor[side][GD_THIGH];
-    S->present = sh != NULL, T->present = th != NULL;
-    if (!sh) continue; /* a thigh alone gives no events */
+    gdGaitSensor* F = &r->sensor[side][GD_FOOT];
+    int eseg = event_segment(in, side);
+    r->event_segment[side] = eseg < 0 ? 0 : eseg;
+    if (!sh) th = NULL; /* a thigh without its shank gives nothing (its sign needs the shank) */
+    S->present = sh != NULL, T->present = th != NULL, F->present = ft != NULL;
+    if (eseg < 0) continue; /* no events on this leg */
+    gdGaitSensor* E = &r->sensor[side][eseg];
+    const double* ex = in->gyro[side][eseg];
+    const gdEventSettings* es = eseg == GD_FOOT ? es_foot : es_shank;
 
     /* 1. axes */
     if (in->axis_given) {
-      memcpy(S->axis.axis, in->axis, sizeof in->axis);
-      S->axis.method = GD_AXIS_GIVEN, S->axis.sign_method = GD_SIGN_GIVEN, S->axis.explained = NAN;
-      T->axis = S->axis;
+      for (int g = 0; g < GD_NSEG; g++) {
+        gdGaitSensor* G = &r->sensor[side][g];
+        memcpy(G->axis.axis, in->axis, sizeof in->axis);
+        G->axis.method = GD_AXIS_GIVEN, G->axis.sign_method = GD_SIGN_GIVEN, G->axis.explained = NAN;
+      }
     } else {
-      nd = decimate(dec[1], sh, n, k, rate_d);
-      st = gd_imu_axis_pca(&S->axis, dec[1], nd, rate_d, is);
-      if (st != GD_OK) goto fail;
-      st = gd_imu_axis_sign_shank(&S->axis, dec[1], nd, rate_d, &S->sign_score);
-      if (st != GD_OK) goto fail;
+      if (sh) {
+        nd = decimate(dec[1], sh, n, k, rate_d);
+        st = gd_imu_axis_pca(&S->axis, dec[1], nd, rate_d, is);
+        if (st != GD_OK) goto fail;
+        st = gd_imu_axis_sign_shank(&S->axis, dec[1], nd, rate_d, &S->sign_score);
+        if (st != GD_OK) goto fail;
+      }
       if (th) {
         decimate(dec[0], th, n, k, rate_d);
         st = gd_imu_axis_pca(&T->axis, dec[0], nd, rate_d, is);
@@ -208,26 +236,39 @@ gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
           gdImuAxis a0 = T->axis, a1 = S->axis;
           /* keep the hinge axes unless they jump more than 45° from the
            * principal directions (a failed fit, or no hinge-like motion) */
-          if (gd_imu_axis_hinge(&a0, &a1, dec[0], dec[1], m, is) == GD_OK &&
-              fabs(a0.axis[0] * T->axis.axis[0] + a0.axis[1] * T->axis.axis[1] + a0.axis[2] * T->axis.axis[2]) > 0.7071 &&
-              fabs(a1.axis[0] * S->axis.axis[0] + a1.axis[1] * S->axis.axis[1] + a1.axis[2] * S->axis.axis[2]) > 0.7071) {
+          if (gd_imu_axis_hinge(&a0, &a1, dec[0], dec[1], m, is) == GD_OK && within_45(a0.axis, T->axis.axis) &&
+              within_45(a1.axis, S->axis.axis)) {
             a0.sign_method = T->axis.sign_method, a1.sign_method = S->axis.sign_method;
             T->axis = a0, S->axis = a1;
           }
         }
       }
+      if (ft) {
+        /* the foot: signed by its shank when the leg has one, else by its own rule */
+        nd = decimate(dec[0], ft, n, k, rate_d);
+        st = gd_imu_axis_pca(&F->axis, dec[0], nd, rate_d, is);
+        if (st != GD_OK) goto fail;
+        if (sh) {
+          decimate(dec[1], sh, n, k, rate_d); /* the hinge may have thinned it */
+          gd_imu_project(tmp, dec[1], nd, S->axis.axis, NULL);
+          st = gd_imu_axis_sign_partner(&F->axis, dec[0], tmp, nd, &F->sign_score);
+        } else {
+          st = gd_imu_axis_sign_foot(&F->axis, dec[0], nd, rate_d, &F->sign_score);
+        }
+        if (st != GD_OK) goto fail;
+      }
     }
 
     /* 2. rate buffers (the still-window bias is known) */
-    for (int g = 0; g < 2; g++) {
-      if (!in->gyro[side][g]) continue;
+    for (int g = 0; g < GD_NSEG; g++) {
+      if (!r->sensor[side][g].present) continue;
       r->w[side][g] = gdi_malloc(n * sizeof(double));
       if (!r->w[side][g]) {
         st = GD_ERR_NOMEM;
         goto fail;
       }
     }
-    double still = (double)S->n_still / rate;
+    double still = (double)E->n_still / rate;
     if (still > r->still_s) r->still_s = still;
 
     /* the detector's scratch: the thigh's rate buffer before the thigh is
@@ -243,13 +284,14 @@ gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
     }
 
     /* 3. without still windows: first detection, then the mean over whole strides */
-    int need_periodic = S->bias_method != GD_BIAS_STATIONARY ||
-                        (th && T->bias_method != GD_BIAS_STATIONARY);
+    int need_periodic = 0;
+    for (int g = 0; g < GD_NSEG; g++)
+      need_periodic |= r->sensor[side][g].present && r->sensor[side][g].bias_method != GD_BIAS_STATIONARY;
     if (need_periodic) {
-      gd_imu_project(r->w[side][GD_SHANK], sh, n, S->axis.axis, S->bias);
+      gd_imu_project(r->w[side][eseg], ex, n, E->axis.axis, E->bias);
       size_t n0 = r->nev;
-      gdStatus e = leg_events(&r->ev, &r->nev, &cap, r->w[side][GD_SHANK], n, in->t0, rate, side, es, ws,
-                              dec[0], 3 * (nd_all + 1));
+      gdStatus e = leg_events(&r->ev, &r->nev, &cap, r->w[side][eseg], n, in->t0, rate, side, es, ws, dec[0],
+                              3 * (nd_all + 1));
       if (e != GD_OK && e != GD_ERR_NODATA) {
         st = e;
         goto fail;
@@ -270,10 +312,10 @@ gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
           i0[nr] = last, i1[nr] = r->ev[j].index, nr++;
         last = r->ev[j].index;
       }
-      for (int g = 0; g < 2; g++) {
+      for (int g = 0; g < GD_NSEG; g++) {
         const double* x = in->gyro[side][g];
         gdGaitSensor* G = &r->sensor[side][g];
-        if (!x || G->bias_method == GD_BIAS_STATIONARY) continue;
+        if (!G->present || G->bias_method == GD_BIAS_STATIONARY) continue;
         if (gd_imu_bias_periodic(G->bias, x, i0, i1, nr) == GD_OK) G->bias_method = GD_BIAS_PERIODIC;
         else if (gd_imu_bias_median(G->bias, x, n) == GD_OK) G->bias_method = GD_BIAS_MEDIAN;
       }
@@ -281,22 +323,18 @@ gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
       r->nev = n0; /* detect again with the bias removed */
     }
 
-    /* 4. sagittal rates and events (the shank first: the thigh's buffer is
-     * the detector's scratch until the thigh is projected into it) */
-    gd_imu_project(r->w[side][GD_SHANK], sh, n, S->axis.axis, S->bias);
-    gdStatus e = leg_events(&r->ev, &r->nev, &cap, r->w[side][GD_SHANK], n, in->t0, rate, side, es, ws,
-                            dec[0], 3 * (nd_all + 1));
+    /* 4. sagittal rates and events (the event sensor first: the thigh's
+     * buffer is the detector's scratch until the thigh is projected into it) */
+    gd_imu_project(r->w[side][eseg], ex, n, E->axis.axis, E->bias);
+    gdStatus e = leg_events(&r->ev, &r->nev, &cap, r->w[side][eseg], n, in->t0, rate, side, es, ws, dec[0],
+                            3 * (nd_all + 1));
     if (e != GD_OK && e != GD_ERR_NODATA) {
       st = e;
       goto fail;
     }
     if (side == GD_LEFT) nev_left = r->nev;
+    if (sh && eseg != GD_SHANK) gd_imu_project(r->w[side][GD_SHANK], sh, n, S->axis.axis, S->bias);
     if (th) gd_imu_project(r->w[side][GD_THIGH], th, n, T->axis.axis, T->bias);
-  }
-  /* thigh-only legs still get their sagittal rate (axis by PCA, sign by skew) */
-  for (int side = 0; side < 2; side++) {
-    if (in->gyro[side][GD_SHANK] || !in->gyro[side][GD_THIGH]) continue;
-    r->sensor[side][GD_THIGH].present = 0;
   }
 
   if (r->nev == 0) {
@@ -332,10 +370,11 @@ gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
   for (size_t j = 0; j < r->nst; j++) {
     int side = r->st[j].side;
     r->net_rot[j] = NAN;
-    if (in->naxes[side][GD_SHANK] < 3) continue;
-    st = gd_temporal_turns(&r->st[j], 1, in->gyro[side][GD_SHANK], n,
-                           r->sensor[side][GD_SHANK].axis.axis, r->sensor[side][GD_SHANK].bias,
-                           rate, ts, &r->net_rot[j]);
+    /* the heading change about the shank's (else the foot's) non-sagittal axes */
+    int g = in->naxes[side][GD_SHANK] == 3 ? GD_SHANK : in->naxes[side][GD_FOOT] == 3 ? GD_FOOT : -1;
+    if (g < 0) continue;
+    st = gd_temporal_turns(&r->st[j], 1, in->gyro[side][g], n, r->sensor[side][g].axis.axis,
+                           r->sensor[side][g].bias, rate, ts, &r->net_rot[j]);
     if (st != GD_OK) goto fail;
     if (r->st[j].flags & GD_STRIDE_TURN) r->n_turn++;
   }

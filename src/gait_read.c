@@ -43,7 +43,7 @@ const gdGaitReadOptions gd_gait_read_default_options = {
 };
 
 static const char* const side_name[2] = {"left", "right"};
-static const char* const seg_name[2] = {"thigh", "shank"};
+static const char* const seg_name[GD_NSEG] = {"thigh", "shank", "foot"};
 
 /* a gyroscope or accelerometer column recognised from its name */
 typedef struct gyroCol {
@@ -79,7 +79,7 @@ static const char* where_col(char* w, size_t wsz, const char* path, const gdTabl
 static int parse_sensor_name(const char* name, size_t len, const char* kind, int* side, int* seg,
                              int* axis, const char** unit) {
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       char pre[32];
       snprintf(pre, sizeof pre, "%s_%s_%s_", side_name[s], seg_name[g], kind);
       size_t lp = strlen(pre);
@@ -130,7 +130,7 @@ static long fill_gaps(double* x, size_t n, size_t maxgap, size_t* run_len) {
 void gd_gait_recording_free(gdGaitRecording* rec) {
   if (!rec) return;
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       gdi_free(rec->gyro[s][g]);
       gdi_free(rec->acc[s][g]);
     }
@@ -166,7 +166,7 @@ gdStatus gd_gait_csv_has_gyro(const char* path, int* found, char* err, size_t er
 /* columns of the table: gyroscope channels with their units (gc[ng]);
  * have[side][seg][axis] marks the channels found */
 static gdStatus find_columns(const gdTable* t, const char* path, long hline, int sto, const gdGaitReadOptions* o,
-                             gyroCol* gc, size_t* ng, int have[2][2][6], char* err, size_t err_sz) {
+                             gyroCol* gc, size_t* ng, int have[2][GD_NSEG][6], char* err, size_t err_sz) {
   *ng = 0;
   for (size_t c = 0; c < t->ncols; c++) {
     int s, g, ax;
@@ -199,15 +199,16 @@ static gdStatus find_columns(const gdTable* t, const char* path, long hline, int
     have[s][g][ax] = 1;
     gc[(*ng)++] = (gyroCol){c, s, g, ax, f, sto ? c + 1 : 0, 0, 0};
   }
-  int nshank = 0;
+  int nevent = 0; /* the sensors events come from: shanks and feet */
   for (int s = 0; s < 2; s++)
-    for (int ax = 0; ax < 3; ax++) nshank += have[s][1][ax];
-  GD_RETURN_IF(nshank == 0, GD_ERR_NODATA, err, err_sz,
-               "%s:%ld: no shank gyroscope column (expected {left,right}_shank_gyr_{x,y,z}_{dps|rad_s}%s)", path,
-               hline, sto ? ", or DataType=Vec3 IMU columns such as tibia_r_imu" : "");
+    for (int ax = 0; ax < 3; ax++) nevent += have[s][GD_SHANK][ax] + have[s][GD_FOOT][ax];
+  GD_RETURN_IF(nevent == 0, GD_ERR_NODATA, err, err_sz,
+               "%s:%ld: no shank or foot gyroscope column (expected {left,right}_{shank|foot}_gyr_{x,y,z}_"
+               "{dps|rad_s}%s)",
+               path, hline, sto ? ", or DataType=Vec3 IMU columns such as tibia_r_imu" : "");
   if (o->axis >= 0)
     for (int s = 0; s < 2; s++)
-      for (int g = 0; g < 2; g++) {
+      for (int g = 0; g < GD_NSEG; g++) {
         int any = have[s][g][0] + have[s][g][1] + have[s][g][2];
         GD_RETURN_IF(any && !have[s][g][o->axis], GD_ERR_NODATA, err, err_sz,
                      "%s:%ld: --axis %c but there is no %s_%s_gyr_%c_* column", path, hline, 'x' + o->axis,
@@ -252,7 +253,7 @@ static gdStatus check_time_gaps(const gdTable* t, long tc, const char* path, con
 /* the recording once the table is read: checks, gaps, interleaving,
  * resampling, per-sensor arrays (x and u are the caller's to free) */
 static gdStatus build(gdGaitRecording* rec, gdTable* t, const char* path, const gdGaitReadOptions* o,
-                      const gyroCol* gc, size_t ng, int have[2][2][6], long tc, double** xp, double** up,
+                      const gyroCol* gc, size_t ng, int have[2][GD_NSEG][6], long tc, double** xp, double** up,
                       char* err, size_t err_sz) {
   /* time base: the time column (tc >= 0), or the given rate for evenly spaced rows */
   size_t n = t->nrows;
@@ -290,26 +291,34 @@ static gdStatus build(gdGaitRecording* rec, gdTable* t, const char* path, const 
     }
   }
 
-  /* interleave channels: 4 sensors × 3 axes, rad/s (absent axes 0), then,
-   * when there is an accelerometer, 4 × 3 accelerometer axes, m/s^2 */
+  /* interleave channels: 3 per sensor present (gyroscopes, rad/s, absent
+   * axes 0; then accelerometers, m/s^2), slot[acc][side][seg] its place */
+  int slot[2][2][GD_NSEG];
+  size_t nslot = 0;
+  for (int a = 0; a < 2; a++)
+    for (int s = 0; s < 2; s++)
+      for (int g = 0; g < GD_NSEG; g++) {
+        int b = a ? ACC : 0;
+        slot[a][s][g] = have[s][g][b] || have[s][g][b + 1] || have[s][g][b + 2] ? (int)nslot++ : -1;
+      }
   int any_acc = 0;
   for (size_t k = 0; k < ng; k++) any_acc |= gc[k].acc;
-  size_t nch = any_acc ? 24 : 12;
+  size_t nch = 3 * nslot;
   double* x = *xp = gdi_calloc(n * nch, sizeof *x);
   if (!x) return GD_ERR_NOMEM;
   for (size_t k = 0; k < ng; k++) {
     const double* v = t->col[gc[k].col].v;
-    size_t ch = (size_t)(12 * gc[k].acc + gc[k].side * 6 + gc[k].seg * 3 + gc[k].axis);
+    size_t ch = (size_t)(3 * slot[gc[k].acc][gc[k].side][gc[k].seg] + gc[k].axis);
     for (size_t i = 0; i < n; i++) x[nch * i + ch] = v[i] * gc[k].factor;
   }
   /* an accelerometer measures gravity plus the segment's acceleration: over a recording
    * its mean magnitude is about 1 g; 3-axis means outside 0.5-2 g are a wrong unit */
   for (int s = 0; s < 2 && any_acc; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       if (!(have[s][g][ACC] && have[s][g][ACC + 1] && have[s][g][ACC + 2])) continue;
       double sum = 0.0;
       for (size_t i = 0; i < n; i++) {
-        const double* f = x + nch * i + 12 + (size_t)(s * 6 + g * 3);
+        const double* f = x + nch * i + (size_t)(3 * slot[1][s][g]);
         sum += sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
       }
       double m = sum / (double)n;
@@ -343,26 +352,26 @@ static gdStatus build(gdGaitRecording* rec, gdTable* t, const char* path, const 
   /* per-sensor n×3 arrays */
   gdGaitInput* gi = &rec->in;
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       int na = have[s][g][0] + have[s][g][1] + have[s][g][2];
       if (!na) continue;
       double* a = rec->gyro[s][g] = gdi_malloc(3 * n * sizeof *a);
       if (!a) return GD_ERR_NOMEM;
       for (size_t i = 0; i < n; i++)
-        for (int k = 0; k < 3; k++) a[3 * i + k] = x[nch * i + (size_t)(s * 6 + g * 3 + k)];
+        for (int k = 0; k < 3; k++) a[3 * i + k] = x[nch * i + (size_t)(3 * slot[0][s][g] + k)];
       gi->gyro[s][g] = a;
       gi->naxes[s][g] = na;
     }
   /* per-sensor accelerometer n×3 arrays; one on a segment without a gyroscope is kept and noted
    * (its sagittal axis comes from the gyroscope, anchor.h) */
   for (int s = 0; s < 2 && any_acc; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       int na = have[s][g][ACC] + have[s][g][ACC + 1] + have[s][g][ACC + 2];
       if (!na) continue;
       double* a = rec->acc[s][g] = gdi_malloc(3 * n * sizeof *a);
       if (!a) return GD_ERR_NOMEM;
       for (size_t i = 0; i < n; i++)
-        for (int k = 0; k < 3; k++) a[3 * i + k] = x[nch * i + (size_t)(12 + s * 6 + g * 3 + k)];
+        for (int k = 0; k < 3; k++) a[3 * i + k] = x[nch * i + (size_t)(3 * slot[1][s][g] + k)];
       rec->acc_naxes[s][g] = na;
       if (!gi->gyro[s][g]) {
         size_t ln = strlen(rec->note);
@@ -393,7 +402,7 @@ static gdStatus check_options(const char* path, const gdGaitReadOptions* o, char
 static gdStatus build_csv(gdGaitRecording* rec, gdTable* t, const char* path, const gdGaitReadOptions* o,
                           gyroCol* gc, double** xp, double** up, char* err, size_t err_sz) {
   GD_RETURN_IF(t->nrows < 2, GD_ERR_NODATA, err, err_sz, "%s: no data rows", path);
-  int have[2][2][6] = {{{0}}};
+  int have[2][GD_NSEG][6] = {{{0}}};
   size_t ng = 0;
   GD_TRY(find_columns(t, path, 1, 0, o, gc, &ng, have, err, err_sz));
   return build(rec, t, path, o, gc, ng, have, gd_table_find(t, "time_s"), xp, up, err, err_sz);
@@ -539,21 +548,22 @@ static gdStatus sto_header(const char* path, stoHeader* h, char* err, size_t err
   return GD_OK;
 }
 
-/* an IMU on a thigh or shank from its label: {femur|thigh|tibia|shank}_{r|l|right|left} or
- * {r|l|right|left}_{femur|...}, with or without "_imu", any case (OpenSense names an IMU
- * after its body: femur_r_imu, tibia_l_imu) */
+/* an IMU on a thigh, shank or foot from its label: {femur|thigh|tibia|shank|calcn|foot}_
+ * {r|l|right|left} or {r|l|right|left}_{femur|...}, with or without "_imu", any case
+ * (OpenSense names an IMU after its body: femur_r_imu, tibia_l_imu, calcn_r_imu) */
 static int parse_imu_name(const char* name, size_t len, int* side, int* seg) {
-  static const char* const segw[4] = {"femur", "thigh", "tibia", "shank"};
+  static const char* const segw[6] = {"femur", "thigh", "tibia", "shank", "calcn", "foot"};
+  static const int segv[6] = {GD_THIGH, GD_THIGH, GD_SHANK, GD_SHANK, GD_FOOT, GD_FOOT};
   static const char* const sidew[4] = {"l", "left", "r", "right"};
   if (len > 4 && ieqn(name + len - 4, 4, "_imu")) len -= 4;
-  for (int a = 0; a < 4; a++)
+  for (int a = 0; a < 6; a++)
     for (int b = 0; b < 4; b++) {
       size_t la = strlen(segw[a]), lb = strlen(sidew[b]);
       if (len != la + 1 + lb) continue;
       int seg_first = ieqn(name, la, segw[a]) && name[la] == '_' && ieqn(name + la + 1, lb, sidew[b]);
       int side_first = ieqn(name, lb, sidew[b]) && name[lb] == '_' && ieqn(name + lb + 1, la, segw[a]);
       if (seg_first || side_first) {
-        *seg = a < 2 ? GD_THIGH : GD_SHANK;
+        *seg = segv[a];
         *side = b < 2 ? 0 : 1;
         return 1;
       }
@@ -571,10 +581,10 @@ static void list_add(char* list, size_t sz, const char* name, size_t len) {
 
 /* the IMU columns of a Vec3 table (label_x, label_y, label_z each) */
 static gdStatus find_imu_columns(const gdTable* t, const char* path, const stoHeader* h, gyroCol* gc, size_t* ng,
-                                 int have[2][2][6], char* note, size_t note_sz, char* err, size_t err_sz) {
+                                 int have[2][GD_NSEG][6], char* note, size_t note_sz, char* err, size_t err_sz) {
   static const char* const side_adj[2] = {"left", "right"};
   double f = h->in_degrees ? M_PI / 180.0 : 1.0;
-  size_t first[2][2] = {{0, 0}, {0, 0}};
+  size_t first[2][GD_NSEG] = {{0, 0, 0}, {0, 0, 0}};
   char all[200] = "", ignored[200] = "";
   size_t nignored = 0;
   *ng = 0;
@@ -601,13 +611,14 @@ static gdStatus find_imu_columns(const gdTable* t, const char* path, const stoHe
       gc[(*ng)++] = (gyroCol){c + (size_t)ax, s, g, ax, f, fcol, 1, 0};
     }
   }
-  GD_RETURN_IF(!first[0][GD_SHANK] && !first[1][GD_SHANK], GD_ERR_NODATA, err, err_sz,
-               "%s:%ld: no shank IMU (expected a column tibia_r_imu or tibia_l_imu; shank_r, right_shank, ... "
-               "with or without _imu are also accepted); the file has %s",
+  GD_RETURN_IF(!first[0][GD_SHANK] && !first[1][GD_SHANK] && !first[0][GD_FOOT] && !first[1][GD_FOOT],
+               GD_ERR_NODATA, err, err_sz,
+               "%s:%ld: no shank or foot IMU (expected a column tibia_r_imu, tibia_l_imu, calcn_r_imu or "
+               "calcn_l_imu; shank_r, right_foot, ... with or without _imu are also accepted); the file has %s",
                path, h->label_line, all[0] ? all : "no IMU columns");
   if (nignored)
-    snprintf(note, note_sz, "ignored %zu IMU column%s on no thigh or shank: %s", nignored, nignored == 1 ? "" : "s",
-             ignored);
+    snprintf(note, note_sz, "ignored %zu IMU column%s on no thigh, shank or foot: %s", nignored,
+             nignored == 1 ? "" : "s", ignored);
   return GD_OK;
 }
 
@@ -648,7 +659,7 @@ gdStatus gd_gait_read_sto(gdGaitRecording* rec, const char* path, const gdGaitRe
   if (dt[0] && !vec && strcmp(dt, "double"))
     return gdi_errf(err, err_sz, GD_ERR_UNSUPPORTED,
                     "%s:%ld: DataType=%s is not an angular-velocity table (expected DataType=Vec3 with one x,y,z "
-                    "cell per IMU in rad/s, or double columns named {left,right}_{thigh,shank}_gyr_{x,y,z}_"
+                    "cell per IMU in rad/s, or double columns named {left,right}_{thigh,shank,foot}_gyr_{x,y,z}_"
                     "{dps|rad_s})",
                     path, h.datatype_line, dt);
   if (vec && name_says_accel(path))
@@ -664,7 +675,7 @@ gdStatus gd_gait_read_sto(gdGaitRecording* rec, const char* path, const gdGaitRe
   rec->rows = t->nrows;
   double* x = NULL;
   double* u = NULL;
-  int have[2][2][6] = {{{0}}};
+  int have[2][GD_NSEG][6] = {{{0}}};
   size_t ng = 0;
   gyroCol* gc = gdi_calloc(t->ncols + 1, sizeof *gc);
   gdStatus st = gc ? GD_OK : GD_ERR_NOMEM;

@@ -524,7 +524,7 @@ static void test_reader(void) {
   /* an accelerometer alone is no gyroscope recording */
   p = gd_test_put("acc_only.csv", "time_s,right_shank_acc_x_g\n0,1\n0.01,1\n0.02,1\n");
   GD_CHECK(gd_gait_read_csv(&a, p, NULL, err, sizeof err) == GD_ERR_NODATA);
-  GD_CHECK_MSG(strstr(err, "no shank gyroscope column"), "%s", err);
+  GD_CHECK_MSG(strstr(err, "no shank or foot gyroscope column"), "%s", err);
   int found = 1;
   GD_CHECK(gd_gait_csv_has_gyro(p, &found, err, sizeof err) == GD_OK && found == 0);
 }

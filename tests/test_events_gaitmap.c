@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "gaitdyn/events.h"
+#include "gaitdyn/gait.h"
 #include "gaitdyn/imu.h"
 #include "gaitdyn/io.h"
 #include "test.h"
@@ -59,6 +60,82 @@ static void print_score(const char* lab, const score* s) {
          lab, s->truth, s->matched, 100.0 * s->matched / (s->truth ? s->truth : 1), s->extra,
          s->matched ? 1e3 * s->sum_abs / s->matched : NAN, s->matched ? 1e3 * s->sum_signed / s->matched : NAN,
          1e3 * s->max_abs);
+}
+
+/* the whole pipeline (gd_gait_analyze) on the foot IMUs as a user gives
+ * them: 3-axis rates in the file's frame (the gaitmap foot frame, or the
+ * sensors' own axes), feet only, axis and sign found blind, the foot rules
+ * for the events. Checked: the events come from the feet, the sign agrees
+ * with the data set's documented gyr_ml (r > 0.8), and the contacts against
+ * motion capture. */
+static void pipeline(const char* file, const char* const names[2][3], const double* gyr_ml[2],
+                     const double (*ic)[64], const int* nic, const double (*tc)[64], const int* ntc,
+                     const double* lo, const double* hi) {
+  char path[4096], err[512] = "";
+  snprintf(path, sizeof path, "%s", gd_test_path(file));
+  gdCsvOptions co = gd_csv_default_options;
+  co.header_rows = 2;
+  gdTable* t = NULL;
+  GD_CHECK_EQ_INT(gd_csv_read(path, &co, &t, err, sizeof err), GD_OK);
+  if (!t) return;
+  size_t n = t->nrows;
+  static double xyz[2][3 * 8192];
+  gdGaitInput in;
+  memset(&in, 0, sizeof in);
+  for (int s = 0; s < 2; s++) {
+    for (int k = 0; k < 3; k++) {
+      const double* g = gd_table_column(t, names[s][k]);
+      GD_CHECK(g != NULL);
+      for (size_t i = 0; i < n && g; i++) xyz[s][3 * i + k] = g[i] * M_PI / 180.0;
+    }
+    in.gyro[s][GD_FOOT] = xyz[s];
+    in.naxes[s][GD_FOOT] = 3;
+  }
+  in.n = n, in.t0 = 0.0, in.rate_hz = FS;
+  gdGaitResult r;
+  GD_CHECK_EQ_INT(gd_gait_analyze(&r, &in, NULL), GD_OK);
+  score tot[2];
+  memset(tot, 0, sizeof tot);
+  for (int s = 0; s < 2 && r.n; s++) {
+    GD_CHECK_EQ_INT(r.event_segment[s], GD_FOOT);
+    GD_CHECK_EQ_INT(r.sensor[s][GD_FOOT].axis.sign_method, GD_SIGN_SKEW_FOOT);
+    /* the sign: correlation with the documented medio-lateral rate */
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    for (size_t i = 0; i < n; i++) {
+      double x = r.w[s][GD_FOOT][i], y = -gyr_ml[s][i] * M_PI / 180.0;
+      sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y;
+    }
+    double c = (sxy - sx * sy / n) / sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+    printf("%s, %s foot: axis (%+.3f %+.3f %+.3f) by %s, sign by %s (skew %.2f); r with gyr_ml %+.3f\n", file,
+           s ? "right" : "left", r.sensor[s][GD_FOOT].axis.axis[0], r.sensor[s][GD_FOOT].axis.axis[1],
+           r.sensor[s][GD_FOOT].axis.axis[2], gd_imu_axis_method_str(r.sensor[s][GD_FOOT].axis.method),
+           gd_imu_sign_method_str(r.sensor[s][GD_FOOT].axis.sign_method), r.sensor[s][GD_FOOT].sign_score, c);
+    GD_CHECK_MSG(c > 0.8, "%s foot: r = %.3f", s ? "right" : "left", c);
+    /* this side's events (score_events matches by type only) */
+    static gdEvent mine[1024];
+    size_t nm = 0;
+    for (size_t j = 0; j < r.nev && nm < 1024; j++)
+      if (r.ev[j].side == s) mine[nm++] = r.ev[j];
+    score hs = {0}, to = {0};
+    score_events(&hs, mine, nm, GD_EVENT_HS, ic[s], nic[s], lo[s], hi[s]);
+    score_events(&to, mine, nm, GD_EVENT_TO, tc[s], ntc[s], lo[s], hi[s]);
+    tot[0].truth += hs.truth, tot[0].matched += hs.matched, tot[0].extra += hs.extra;
+    tot[0].sum_abs += hs.sum_abs, tot[0].sum_signed += hs.sum_signed, tot[0].max_abs = fmax(tot[0].max_abs, hs.max_abs);
+    tot[1].truth += to.truth, tot[1].matched += to.matched, tot[1].extra += to.extra;
+    tot[1].sum_abs += to.sum_abs, tot[1].sum_signed += to.sum_signed, tot[1].max_abs = fmax(tot[1].max_abs, to.max_abs);
+  }
+  char lab[96];
+  snprintf(lab, sizeof lab, "pipeline IC (%s)", file + strlen("gaitmap-foot-imu-mocap-5047/"));
+  print_score(lab, &tot[0]);
+  snprintf(lab, sizeof lab, "pipeline TC (%s)", file + strlen("gaitmap-foot-imu-mocap-5047/"));
+  print_score(lab, &tot[1]);
+  GD_CHECK(tot[0].matched >= tot[0].truth - 2 && tot[1].matched >= tot[1].truth - 2);
+  GD_CHECK(tot[0].extra <= 2 && tot[1].extra <= 2);
+  GD_CHECK_MSG(tot[0].sum_abs / tot[0].matched < 0.010, "IC %.1f ms", 1e3 * tot[0].sum_abs / tot[0].matched);
+  GD_CHECK_MSG(tot[1].sum_abs / tot[1].matched < 0.012, "TC %.1f ms", 1e3 * tot[1].sum_abs / tot[1].matched);
+  GD_CHECK(r.nst >= 50);
+  gd_gait_free(&r);
+  gd_table_free(t);
 }
 
 int main(void) {
@@ -179,6 +256,17 @@ int main(void) {
   GD_CHECK(tc1 < tc2);
   GD_CHECK(ic1 < 0.010);
   GD_CHECK(tc1 < 0.012);
+
+  /* the same through the whole pipeline, blind, in both frames of the data set */
+  const double* ml[2] = {gd_table_column(imu, "left_sensor_gyr_y"), gd_table_column(imu, "right_sensor_gyr_y")};
+  static const char* const rotated[2][3] = {{"left_sensor_gyr_x", "left_sensor_gyr_y", "left_sensor_gyr_z"},
+                                            {"right_sensor_gyr_x", "right_sensor_gyr_y", "right_sensor_gyr_z"}};
+  if (ml[0] && ml[1]) {
+    pipeline("gaitmap-foot-imu-mocap-5047/imu_sample.csv", rotated, ml, (const double(*)[64])ic, nic,
+             (const double(*)[64])tc, ntc, lo, hi);
+    pipeline("gaitmap-foot-imu-mocap-5047/imu_sample_not_rotated.csv", rotated, ml, (const double(*)[64])ic, nic,
+             (const double(*)[64])tc, ntc, lo, hi);
+  }
   gd_table_free(imu);
   return gd_test_result();
 }

@@ -8,6 +8,7 @@
 
 #include "gaitdyn/gait.h"
 #include "gaitdyn/synth.h"
+#include "gaitdyn/virtual_imu.h"
 #include "internal.h"
 #include "test.h"
 
@@ -166,6 +167,64 @@ static void run(int with_standing) {
   gd_synth_free(&tr);
 }
 
+/* a foot sensor beside thigh and shank (right leg), and a foot with a thigh
+ * but no shank (left leg): the foot gives the events (foot rules), is signed
+ * by its shank where there is one, else by its own rule; a thigh without its
+ * shank is left out. The "foot" here is the walker's shank motion seen by a
+ * second, differently mounted sensor (a stand-in: what is tested is the
+ * plumbing and the signs, the foot rules on real feet in test_events_gaitmap) */
+static void test_foot(void) {
+  gdSynthSettings s = gd_synth_default_settings;
+  s.n_strides = 12;
+  s.mount_shank[0] = -2.1, s.mount_shank[1] = 0.6, s.mount_shank[2] = 1.2;
+  s.noise.seed = 5;
+  s.noise.gyro_noise = 0.5 * DEG;
+  gdSynthTrial tr;
+  GD_CHECK_EQ_INT(gd_synth_walk(&tr, &s), GD_OK);
+  size_t n = tr.n;
+  double* foot[2];
+  double R[9];
+  static const double v[2][3] = {{2.5, -0.4, 0.9}, {-1.1, 2.2, -0.7}};
+  for (int side = 0; side < 2; side++) {
+    const double* sh = tr.leg[side].shank.gyro3;
+    foot[side] = gdi_malloc(3 * n * sizeof(double));
+    gd_virtual_imu_rotation(R, v[side]);
+    for (size_t i = 0; i < n; i++)
+      for (int k = 0; k < 3; k++)
+        foot[side][3 * i + k] = R[3 * k] * sh[3 * i] + R[3 * k + 1] * sh[3 * i + 1] + R[3 * k + 2] * sh[3 * i + 2];
+  }
+  gdGaitInput in;
+  memset(&in, 0, sizeof in);
+  in.gyro[GD_RIGHT][GD_THIGH] = tr.leg[GD_RIGHT].thigh.gyro3, in.naxes[GD_RIGHT][GD_THIGH] = 3;
+  in.gyro[GD_RIGHT][GD_SHANK] = tr.leg[GD_RIGHT].shank.gyro3, in.naxes[GD_RIGHT][GD_SHANK] = 3;
+  in.gyro[GD_RIGHT][GD_FOOT] = foot[GD_RIGHT], in.naxes[GD_RIGHT][GD_FOOT] = 3;
+  in.gyro[GD_LEFT][GD_THIGH] = tr.leg[GD_LEFT].thigh.gyro3, in.naxes[GD_LEFT][GD_THIGH] = 3;
+  in.gyro[GD_LEFT][GD_FOOT] = foot[GD_LEFT], in.naxes[GD_LEFT][GD_FOOT] = 3;
+  in.n = n, in.t0 = 0.0, in.rate_hz = tr.rate_hz;
+  gdGaitResult r;
+  GD_CHECK_EQ_INT(gd_gait_analyze(&r, &in, NULL), GD_OK);
+  GD_CHECK_EQ_INT(r.event_segment[GD_RIGHT], GD_FOOT);
+  GD_CHECK_EQ_INT(r.event_segment[GD_LEFT], GD_FOOT);
+  GD_CHECK_EQ_INT(r.sensor[GD_RIGHT][GD_FOOT].axis.sign_method, GD_SIGN_PARTNER);
+  GD_CHECK_EQ_INT(r.sensor[GD_LEFT][GD_FOOT].axis.sign_method, GD_SIGN_SKEW_FOOT);
+  /* the thigh and shank of the right leg are there for stride length; the left thigh is not */
+  GD_CHECK(r.w[GD_RIGHT][GD_THIGH] && r.w[GD_RIGHT][GD_SHANK] && r.w[GD_RIGHT][GD_FOOT]);
+  GD_CHECK(!r.w[GD_LEFT][GD_THIGH] && !r.sensor[GD_LEFT][GD_THIGH].present && r.w[GD_LEFT][GD_FOOT]);
+  /* the right "foot" is the shank's motion: signed by the shank, they agree */
+  double c = 0, a = 0, b = 0;
+  for (size_t i = 0; r.w[GD_RIGHT][GD_FOOT] && r.w[GD_RIGHT][GD_SHANK] && i < n; i++) {
+    double x = r.w[GD_RIGHT][GD_FOOT][i], y = r.w[GD_RIGHT][GD_SHANK][i];
+    c += x * y, a += x * x, b += y * y;
+  }
+  GD_CHECK_MSG(c / sqrt(a * b) > 0.99, "foot/shank r = %.3f", c / sqrt(a * b));
+  size_t nst[2] = {0, 0};
+  for (size_t j = 0; j < r.nst; j++) nst[r.st[j].side]++;
+  GD_CHECK_MSG(nst[0] >= 10 && nst[1] >= 10, "strides %zu / %zu", nst[0], nst[1]);
+  gd_gait_free(&r);
+  for (int side = 0; side < 2; side++) gdi_free(foot[side]);
+  gd_synth_free(&tr);
+}
+
 static void test_errors(void) {
   gdGaitInput in;
   memset(&in, 0, sizeof in);
@@ -214,6 +273,7 @@ static void test_two_seconds(void) {
 }
 
 int main(void) {
+  test_foot();
   run(0);
   run(1);
   test_errors();

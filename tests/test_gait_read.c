@@ -109,9 +109,37 @@ static void test_column_errors(void) {
   GD_CHECK_MSG(strstr(err, "unit.csv:1: column 'left_thigh_gyr_z_rpm': unknown unit 'rpm' (expected dps or rad_s)"),
                "%s", err);
 
+  /* feet beside thighs and shanks: every channel lands in its sensor and axis (the
+   * channels are packed by the sensors present) */
+  {
+    char text[1 << 16];
+    size_t k = (size_t)snprintf(text, sizeof text,
+                                "time_s,left_foot_gyr_y_dps,right_shank_gyr_x_dps,right_thigh_gyr_z_rad_s,"
+                                "left_foot_acc_z_m_s2,right_foot_gyr_x_dps,left_foot_gyr_z_dps\n");
+    for (int i = 0; i < 300 && k < sizeof text - 200; i++)
+      k += (size_t)snprintf(text + k, sizeof text - k, "%.2f,%d,%d,%.3f,9.81,%d,%d\n", i / 100.0, i, 2 * i,
+                            0.001 * i, 3 * i, -i);
+    GD_CHECK_MSG(gd_gait_read_csv(&r, put("feet.csv", text), NULL, err, sizeof err) == GD_OK, "%s", err);
+    double d = M_PI / 180.0;
+    GD_CHECK(r.gyro[0][GD_FOOT] && r.gyro[1][GD_FOOT] && r.gyro[1][GD_SHANK] && r.gyro[1][GD_THIGH]);
+    GD_CHECK(!r.gyro[0][GD_SHANK] && !r.gyro[0][GD_THIGH] && r.acc[0][GD_FOOT] && !r.acc[1][GD_FOOT]);
+    GD_CHECK(r.in.naxes[0][GD_FOOT] == 2 && r.in.naxes[1][GD_FOOT] == 1 && r.acc_naxes[0][GD_FOOT] == 1);
+    if (r.gyro[0][GD_FOOT] && r.gyro[1][GD_FOOT] && r.gyro[1][GD_SHANK] && r.gyro[1][GD_THIGH] && r.acc[0][GD_FOOT]) {
+      size_t i = 123;
+      GD_CHECK_NEAR(r.gyro[0][GD_FOOT][3 * i + 0], 0.0, 0);
+      GD_CHECK_NEAR(r.gyro[0][GD_FOOT][3 * i + 1], 123 * d, 1e-12);
+      GD_CHECK_NEAR(r.gyro[0][GD_FOOT][3 * i + 2], -123 * d, 1e-12);
+      GD_CHECK_NEAR(r.gyro[1][GD_FOOT][3 * i + 0], 369 * d, 1e-12);
+      GD_CHECK_NEAR(r.gyro[1][GD_SHANK][3 * i + 0], 246 * d, 1e-12);
+      GD_CHECK_NEAR(r.gyro[1][GD_THIGH][3 * i + 2], 0.123, 1e-12);
+      GD_CHECK_NEAR(r.acc[0][GD_FOOT][3 * i + 2], 9.81, 1e-12);
+    }
+    gd_gait_recording_free(&r);
+  }
+
   p = put("noshank.csv", "time_s,right_thigh_gyr_x_dps\n0,1\n0.01,2\n0.02,3\n");
   GD_CHECK(gd_gait_read_csv(&r, p, NULL, err, sizeof err) == GD_ERR_NODATA);
-  GD_CHECK_MSG(strstr(err, "noshank.csv:1: no shank gyroscope column"), "%s", err);
+  GD_CHECK_MSG(strstr(err, "noshank.csv:1: no shank or foot gyroscope column"), "%s", err);
 
   p = put("norows.csv", "time_s,right_shank_gyr_x_dps\n0,1\n");
   GD_CHECK(gd_gait_read_csv(&r, p, NULL, err, sizeof err) == GD_ERR_NODATA);

@@ -118,7 +118,7 @@ static void test_walker(void) {
   GD_CHECK_MSG(gd_gait_read_sto(&b, sto_path, NULL, err, sizeof err) == GD_OK, "%s", err);
   GD_CHECK(a.in.n == tr.n && b.in.n == a.in.n && b.rows == a.rows);
   GD_CHECK(b.in.rate_hz == a.in.rate_hz && b.in.t0 == a.in.t0 && !b.resampled);
-  GD_CHECK_MSG(strstr(b.note, "ignored 1 IMU column on no thigh or shank: pelvis_imu") != NULL, "%s", b.note);
+  GD_CHECK_MSG(strstr(b.note, "ignored 1 IMU column on no thigh, shank or foot: pelvis_imu") != NULL, "%s", b.note);
   GD_CHECK(a.note[0] == 0);
   size_t diff = 0;
   for (int s = 0; s < 2; s++)
@@ -198,7 +198,16 @@ static void test_names_and_units(void) {
     GD_CHECK_NEAR(r.gyro[0][GD_SHANK][3 * 100 + 2], -0.5, 1e-12);
     GD_CHECK_NEAR(r.gyro[1][GD_SHANK][3 * 7 + 0], 0.2 + 0.007, 1e-12); /* right_shank: cell 1 */
   }
-  GD_CHECK_MSG(strstr(r.note, "ignored 1 IMU column on no thigh or shank: torso_imu") != NULL, "%s", r.note);
+  GD_CHECK_MSG(strstr(r.note, "ignored 1 IMU column on no thigh, shank or foot: torso_imu") != NULL, "%s", r.note);
+  gd_gait_recording_free(&r);
+
+  /* foot IMUs: OpenSense's calcn_r_imu (the calcaneus body), foot_l; a toes IMU is ignored */
+  p = make_sto("feet.sto", "DataType=Vec3\nversion=3\n", "time\tcalcn_r_imu\tfoot_l\ttoes_r_imu", 3, 300, 100, 1);
+  GD_CHECK_MSG(gd_gait_read_sto(&r, p, NULL, err, sizeof err) == GD_OK, "%s", err);
+  GD_CHECK(r.gyro[1][GD_FOOT] && r.gyro[0][GD_FOOT] && !r.gyro[0][GD_SHANK] && !r.gyro[1][GD_SHANK]);
+  GD_CHECK(r.in.naxes[1][GD_FOOT] == 3 && r.in.gyro[0][GD_FOOT] == r.gyro[0][GD_FOOT]);
+  if (r.gyro[0][GD_FOOT]) GD_CHECK_NEAR(r.gyro[0][GD_FOOT][3 * 100 + 1], 0.1, 1e-12); /* foot_l: cell 2 */
+  GD_CHECK_MSG(strstr(r.note, "toes_r_imu") != NULL, "%s", r.note);
   gd_gait_recording_free(&r);
 
   /* inDegrees=yes: deg/s; a DataRate the time stamps contradict is noted, the stamps win */
@@ -302,16 +311,18 @@ static void test_errors(void) {
   }
   refused(path_buf, GD_ERR_FORMAT, "back.sto:154:1 'time': time 1 is not after 1.49 (goes back)", NULL);
 
-  /* no shank IMU: the labels the file has are listed */
-  refused(make_sto("noshank.sto", "DataType=Vec3\n", "time\tpelvis_imu\tfemur_r_imu\tcalcn_r_imu", 3, 300, 100, 1),
-          GD_ERR_NODATA, "noshank.sto:3: no shank IMU (expected a column tibia_r_imu or tibia_l_imu",
-          "the file has pelvis_imu, femur_r_imu, calcn_r_imu");
+  /* no shank or foot IMU: the labels the file has are listed */
+  refused(make_sto("noshank.sto", "DataType=Vec3\n", "time\tpelvis_imu\tfemur_r_imu\ttoes_r_imu", 3, 300, 100, 1),
+          GD_ERR_NODATA,
+          "noshank.sto:3: no shank or foot IMU (expected a column tibia_r_imu, tibia_l_imu, calcn_r_imu or "
+          "calcn_l_imu",
+          "the file has pelvis_imu, femur_r_imu, toes_r_imu");
   /* one segment twice */
   refused(make_sto("twice.sto", "DataType=Vec3\n", "time\ttibia_l_imu\tshank_l", 2, 300, 100, 1), GD_ERR_FORMAT,
           "twice.sto:3:3: column 'shank_l': a second left shank IMU (the first is column 2 'tibia_l_imu')", NULL);
   /* a scalar .sto without gyroscope columns (an IK file) */
   refused(make_sto("ik.sto", "ik\nversion=1\ninDegrees=yes\n", "time\thip_flexion_r\tknee_angle_r", 2, 300, 100, 0),
-          GD_ERR_NODATA, "ik.sto:5: no shank gyroscope column", "tibia_r_imu");
+          GD_ERR_NODATA, "ik.sto:5: no shank or foot gyroscope column", "tibia_r_imu");
   /* too short */
   refused(make_sto("short.sto", "DataType=Vec3\n", "time\ttibia_r_imu", 1, 100, 100, 1), GD_ERR_NODATA,
           "short.sto: 1.00 s of data; at least 2 s are needed", NULL);

@@ -13,7 +13,18 @@
  *  3. bias: stationary windows when present; else the mean over whole
  *     strides (MS to next MS) after a first detection; else the median;
  *  4. events per leg (offline detector), strides, bouts, turn flags (3-axis
- *     shank), temporal parameters with both legs' events. */
+ *     shank), temporal parameters with both legs' events.
+ *
+ * Foot sensors: a leg may carry a foot gyroscope (on the shoe or the
+ * instep) with or without thigh and shank. Its events then come from the
+ * foot with the foot rules (gd_events_foot_settings: HS at the downward
+ * zero crossing before the foot-slap valley, TO at the pre-swing valley;
+ * docs/gyro.md §3.2: within 10 ms of motion capture on real foot IMUs),
+ * and the thigh and shank, when present, still give stride length. The
+ * foot's axis is the principal direction of its rate, signed by the shank
+ * of its leg when there is one (correlation), else by the skewness of its
+ * 0.3-2 Hz rate (gd_imu_axis_sign_foot). A thigh on a leg without a shank
+ * gives nothing (its sign needs the shank). */
 #ifndef GAITDYN_GAIT_H
 #define GAITDYN_GAIT_H
 
@@ -40,12 +51,13 @@ extern "C" {
 #define GD_GAIT_STANDARD_GRAVITY 9.80665
 
 /* Segments. */
-enum { GD_THIGH = 0, GD_SHANK = 1 };
+enum { GD_THIGH = 0, GD_SHANK = 1, GD_FOOT = 2, GD_NSEG = 3 };
 
 /* Input: 3-axis rates, rad/s, interleaved xyz[3·i + k], uniform samples. */
 typedef struct gdGaitInput {
-  const double* gyro[2][2]; /* [side][GD_THIGH / GD_SHANK], n×3, nullable (not measured) */
-  int naxes[2][2];          /* axes present per sensor (1..3); a missing axis holds zeros */
+  const double* gyro[2][GD_NSEG]; /* [side][GD_THIGH / GD_SHANK / GD_FOOT], n×3, nullable (not
+                                     measured) */
+  int naxes[2][GD_NSEG];          /* axes present per sensor (1..3); a missing axis holds zeros */
   size_t n;                 /* samples */
   double t0;                /* s, time of sample 0 */
   double rate_hz;           /* Hz */
@@ -56,7 +68,8 @@ typedef struct gdGaitInput {
 /* Settings: sub-module settings (NULL members = their defaults). */
 typedef struct gdGaitSettings {
   const gdImuSettings* imu;
-  const gdEventSettings* events;
+  const gdEventSettings* events;      /* shank sensors (NULL: gd_events_default_settings) */
+  const gdEventSettings* foot_events; /* foot sensors (NULL: gd_events_foot_settings) */
   const gdTemporalSettings* temporal;
   int hinge;                /* 1: knee-hinge refinement when possible (default 1) */
   size_t hinge_max_samples; /* samples used by the hinge fit, spread over the recording (6000: 5 min at the 20 Hz of the fit) */
@@ -76,8 +89,10 @@ typedef struct gdGaitSensor {
 
 /* Result (arrays owned, free with gd_gait_free). */
 typedef struct gdGaitResult {
-  gdGaitSensor sensor[2][2];  /* [side][segment] */
-  double* w[2][2];            /* sagittal bias-free rate, rad/s [n], NULL when absent */
+  gdGaitSensor sensor[2][GD_NSEG]; /* [side][segment] */
+  double* w[2][GD_NSEG];      /* sagittal bias-free rate, rad/s [n], NULL when absent */
+  int event_segment[2];       /* [side]: GD_FOOT or GD_SHANK, the sensor the leg's events come
+                                 from; 0 (GD_THIGH, never an event sensor): no events on it */
   size_t n;
   double t0, rate_hz;
   gdEvent* ev;                /* all events, both legs, time order */
@@ -93,7 +108,7 @@ typedef struct gdGaitResult {
 } gdGaitResult;
 
 /* Run the pipeline. s may be NULL. *r is overwritten (free a previous one).
- * Errors: GD_ERR_ARG (no shank sensor, n too short, rate <= 0),
+ * Errors: GD_ERR_ARG (no shank or foot sensor, n too short, rate <= 0),
  * GD_ERR_NONFINITE (NaN in an input), GD_ERR_NODATA (no walking: no
  * mid-swing on any leg), GD_ERR_NOMEM. On error *r is left empty. */
 GD_API gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSettings* s);
@@ -107,13 +122,13 @@ GD_API void gd_gait_free(gdGaitResult* r);
  *
  * CSV with units in the column names: `time_s` (uneven timestamps are
  * resampled linearly onto a uniform grid, gd_imu_resample) or no time column
- * and a given rate; gyroscope columns `{left,right}_{thigh,shank}_gyr_{x,y,z}_
- * {dps|rad_s}` (deg_s accepted as dps), one or both legs, 1-3 axes per
- * sensor, a shank required; other numeric columns are ignored (every field
+ * and a given rate; gyroscope columns `{left,right}_{thigh,shank,foot}_gyr_
+ * {x,y,z}_{dps|rad_s}` (deg_s accepted as dps), one or both legs, 1-3 axes
+ * per sensor, a shank or a foot required; other numeric columns are ignored (every field
  * must be a number, NaN or empty: a text column is refused, named by line
  * and column, as the CSV reader does). NaN or empty fields in
  * runs up to max_gap_s are interpolated linearly (held at the ends).
- * Optional accelerometer columns `{left,right}_{thigh,shank}_acc_{x,y,z}_
+ * Optional accelerometer columns `{left,right}_{thigh,shank,foot}_acc_{x,y,z}_
  * {m_s2|g}` (specific force a − g in the sensor frame; g = 9.80665 m/s^2),
  * 1-3 axes per sensor, in the same sensor frame as that segment's gyroscope
  * (for the accelerometer anchor of absolute angles, anchor.h): checked like
@@ -145,11 +160,13 @@ GD_API extern const gdGaitReadOptions gd_gait_read_default_options;
 /* A recording read from a file: `in` is ready for gd_gait_analyze; its
  * gyroscope arrays are owned here (free with gd_gait_recording_free). */
 typedef struct gdGaitRecording {
-  gdGaitInput in;     /* rates in rad/s, n×3 interleaved per sensor, uniform samples */
-  double* gyro[2][2]; /* the owned arrays behind in.gyro, NULL when absent */
-  double* acc[2][2];  /* [side][GD_THIGH / GD_SHANK] accelerometer, m/s^2 (specific force, sensor
-                         frame), n×3 interleaved on the gyroscopes' time base, NULL when absent */
-  int acc_naxes[2][2]; /* accelerometer axes present per sensor (0..3); a missing axis holds 0 */
+  gdGaitInput in;           /* rates in rad/s, n×3 interleaved per sensor, uniform samples */
+  double* gyro[2][GD_NSEG]; /* the owned arrays behind in.gyro, NULL when absent */
+  double* acc[2][GD_NSEG];  /* [side][segment] accelerometer, m/s^2 (specific force, sensor
+                               frame), n×3 interleaved on the gyroscopes' time base, NULL when
+                               absent */
+  int acc_naxes[2][GD_NSEG]; /* accelerometer axes present per sensor (0..3); a missing axis
+                                holds 0 */
   size_t rows;        /* data rows of the file */
   int resampled;      /* 1 when time_s was uneven (or re-rated) and resampled */
   char note[320];     /* what the reader left out or overrode, for the caller to show ("" when
@@ -168,7 +185,7 @@ typedef struct gdGaitRecording {
  *   GD_GAIT_MAX_ACC ("walk.csv:12: column '...': ... wrong unit?"), a 3-axis
  *   accelerometer whose mean magnitude is outside 0.5-2 g;
  * - GD_ERR_FORMAT: an axis given twice; time not strictly increasing ("walk.csv:401: ...");
- * - GD_ERR_NODATA: no data rows, no shank gyroscope column, the given axis
+ * - GD_ERR_NODATA: no data rows, no shank or foot gyroscope column, the given axis
  *   missing for a sensor, less than min_duration_s of data; two time stamps
  *   further apart than resampling may bridge (more missing samples at the
  *   grid's rate than a NaN run of max_gap_s, plus half a sample: "walk.csv:
@@ -200,15 +217,16 @@ GD_API void gd_gait_recording_free(gdGaitRecording* rec);
  *    SEG_SIDE or SIDE_SEG with SIDE r, l, right or left and
  *      thigh: SEG femur or thigh (femur_r_imu, thigh_l, right_thigh_imu, ...)
  *      shank: SEG tibia or shank (tibia_l_imu, shank_r, left_shank, ...)
- *    Other IMUs (pelvis_imu, torso_imu, calcn_r_imu, ...) are ignored and named
+ *      foot:  SEG calcn or foot (calcn_r_imu, foot_l, right_foot_imu, ...)
+ *    Other IMUs (pelvis_imu, torso_imu, toes_r_imu, ...) are ignored and named
  *    in rec->note. The axis is found per sensor, so the frame the rates are
  *    expressed in is not needed: the IMU's own (a real sensor; IMUDataReporter
  *    since opensim-core issue #3367) or ground (IMUDataReporter before that,
  *    issue #3366), where the sagittal axis is fixed only while the walker
  *    keeps its heading (turns then blur it).
  * 2. Scalar columns (DataType=double or none, e.g. a version 1 Storage file):
- *    the CSV column names above ({left,right}_{thigh,shank}_gyr_{x,y,z}_{dps|
- *    rad_s}), time from the file's "time" column.
+ *    the CSV column names above ({left,right}_{thigh,shank,foot}_gyr_{x,y,z}_
+ *    {dps|rad_s}), time from the file's "time" column.
  * Refused with the line of the header: DataType=Quaternion (the IMU
  * orientations file <base>_orientations.sto), any other DataType; a Vec3 file
  * whose name says linear accelerations (<base>_linear_accelerations.sto has the
@@ -221,7 +239,7 @@ GD_API void gd_gait_recording_free(gdGaitRecording* rec);
  * GD_ERR_UNSUPPORTED for a DataType that is not Vec3 or double
  * ("walk.sto:2: DataType=Quaternion: ..."); GD_ERR_FORMAT for an accelerations
  * file, two IMUs on one segment, time not strictly increasing; GD_ERR_NODATA
- * when no shank IMU (or column) is found ("walk.sto:7: no shank IMU ...; the
+ * when no shank or foot IMU (or column) is found ("walk.sto:7: no shank or foot IMU ...; the
  * file has pelvis_imu, femur_r_imu"), no data rows, too short; the NaN-gap,
  * range and option errors of gd_gait_read_csv; GD_ERR_NOMEM. */
 GD_API gdStatus gd_gait_read_sto(gdGaitRecording* rec, const char* path, const gdGaitReadOptions* opt,
@@ -240,7 +258,7 @@ GD_API gdStatus gd_gait_read(gdGaitRecording* rec, const char* path, const gdGai
 GD_API gdStatus gd_gait_sto_has_gyro(const char* path, int* found, char* err, size_t err_sz);
 
 /* Does the header line of the CSV `path` name a gyroscope column
- * ({left,right}_{thigh,shank}_gyr_...)? *found = 1 / 0. Reads only up to the
+ * ({left,right}_{thigh,shank,foot}_gyr_...)? *found = 1 / 0. Reads only up to the
  * header, as gd_gait_read_csv reads it (comment and blank lines, any line
  * ending, quoted names); a header that does not read gives 0. GD_ERR_IO
  * (cannot open), GD_ERR_ARG. */

@@ -1,6 +1,6 @@
-# hostile .sto for gaitdyn gyro: no thigh or shank IMU among the labels (tests/cli/gyro_sto.inc):
+# hostile .sto for gaitdyn gyro: no shank or foot IMU among the labels (tests/cli/gyro_sto.inc):
 # a message naming the file (and line/column), exit 1, no output left behind
 . "$(dirname "$0")/gyro_sto.inc"
 s_valid valid.sto
-sed "6s/tibia_r_imu/calcn_r_imu/; 6s/tibia_l_imu/torso_imu/" valid.sto > in.sto
+sed "6s/tibia_r_imu/toes_r_imu/; 6s/tibia_l_imu/torso_imu/" valid.sto > in.sto
 s_run in.sto

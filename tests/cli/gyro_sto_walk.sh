@@ -12,7 +12,7 @@ cmp -s s_csv.csv s_sto.csv && echo "strides identical"
 cmp -s e_csv.csv e_sto.csv && echo "events identical"
 cmp -s out_csv.txt out_sto.txt && echo "summary table identical"
 echo "rows $(($(wc -l < s_sto.csv) - 1))"
-grep -o '"input_note":[^,]*pelvis_imu"' j_sto.json
+grep -o '"input_note":.*pelvis_imu"' j_sto.json
 "$GAITDYN" analyze -q walk.csv -o a_csv --no-report > /dev/null
 "$GAITDYN" analyze -q walk_angular_velocity.sto -o a_sto --no-report
 cmp -s a_csv/strides.csv a_sto/strides.csv && cmp -s a_csv/events.csv a_sto/events.csv && echo "analyze identical"
