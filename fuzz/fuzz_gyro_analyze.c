@@ -207,7 +207,11 @@ static void check_result(const gdGaitResult* r, const FuzzRec* f) {
     GD_FUZZ_REQUIRE(e->type == GD_EVENT_HS || e->type == GD_EVENT_TO || e->type == GD_EVENT_MS);
     GD_FUZZ_REQUIRE(isfinite(e->time) && e->time >= in->t0 - dt && e->time <= tend + dt);
     GD_FUZZ_REQUIRE(e->index >= 0 && (size_t)e->index < in->n);
-    GD_FUZZ_REQUIRE(fabs(e->time - (in->t0 + (double)e->index * dt)) <= dt);
+    if (!(fabs(e->time - (in->t0 + (double)e->index * dt)) <= 0.5 * dt + 1e-9 * (1 + fabs(in->t0))))
+      fprintf(stderr, "event %zu %s side %d time %.9g index %ld (t %.9g), dt %g\n", i, gd_events_type_str(e->type),
+              e->side, e->time, e->index, in->t0 + (double)e->index * dt, dt);
+    /* the index is the nearest sample (events.h) */
+    GD_FUZZ_REQUIRE(fabs(e->time - (in->t0 + (double)e->index * dt)) <= 0.5 * dt + 1e-9 * (1 + fabs(in->t0)));
     if (i > 0) {
       if (!(e->time >= r->ev[i - 1].time))
         fprintf(stderr, "event %zu at %.9g after %.9g\n", i, e->time, r->ev[i - 1].time);

@@ -245,7 +245,7 @@ gdStatus gdi_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w
       for (size_t i = (size_t)ito; i < im; i++)
         if (we[i] < 0 && we[i + 1] >= 0) {
           to_zc = (double)i + we[i] / (we[i] - we[i + 1]);
-          ito = (long)i;
+          ito = lround(to_zc); /* the nearest sample (the crossing may round onto i + 1) */
           break;
         }
     }
@@ -255,7 +255,7 @@ gdStatus gdi_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w
       for (size_t i = (size_t)ihs; i-- > im;)
         if (we[i] >= 0 && we[i + 1] < 0) {
           hs_zc = (double)i + we[i] / (we[i] - we[i + 1]);
-          ihs = (long)i;
+          ihs = lround(hs_zc);
           break;
         }
     }

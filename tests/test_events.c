@@ -183,6 +183,19 @@ static void test_offline_exact(void) {
     GD_CHECK_NEAR(st[k].to_time - st[k].hs_time, T_STRIDE - 0.45, 0.01);
     GD_CHECK(st[k].hs < st[k].to && st[k].to < st[k].ms && st[k].ms < st[k].next_hs);
   }
+  /* every event's index is its nearest sample (events.h), with the foot rules'
+   * zero crossings too (a crossing late in a sample interval belongs to the
+   * next sample; found by fuzz_gyro_analyze) */
+  for (int rules = 0; rules < 2; rules++) {
+    gdEventSettings fs = rules ? gd_events_foot_settings : gd_events_default_settings;
+    fs.to_zero_crossing = rules;
+    size_t nf = 0;
+    GD_CHECK_EQ_INT(gd_events_detect(ev2, 512, &nf, sig, N, 0.0, RATE, GD_RIGHT, &fs), GD_OK);
+    double worst = 0.0;
+    for (size_t j = 0; j < nf; j++) worst = fmax(worst, fabs(ev2[j].time * RATE - (double)ev2[j].index));
+    GD_CHECK_MSG(worst <= 0.5 + 1e-9, "rules %d: an event %.3f samples from its index", rules, worst);
+  }
+
   /* strides of the other side: none */
   GD_CHECK_EQ_INT(gd_events_strides(st, 64, &nst, ev, nev, GD_LEFT, 2.5), GD_OK);
   GD_CHECK_EQ_INT(nst, 0);
