@@ -436,6 +436,35 @@ static void end_to_end(const char* what, const gdStride* ref, const gdStride* de
   GD_CHECK_MSG(e_det > -0.15 && e_det < 0.05, "%s: %+.3f", what, e_det);
 }
 
+/* sagittal rate of a foot line heel (or ankle) -> toe, toe up positive:
+ * forward angle from the downward vertical, (x, up) columns in any length
+ * unit, filtered as the segments (6 Hz zero-lag), then differentiated */
+static void foot_rate_2d(double* w, const double* time, const double* hx, const double* hu,
+                         const double* tx, const double* tu, size_t n, double rate) {
+  double* ang = malloc(n * sizeof(double));
+  for (size_t i = 0; i < n; i++) ang[i] = atan2(tx[i] - hx[i], -(tu[i] - hu[i]));
+  fill_gaps(ang, n);
+  gd_filter_zerolag(ang, ang, n, GD_LOWPASS, 2, 6.0, rate);
+  gd_filter_derivative(w, time, ang, n);
+  free(ang);
+}
+
+/* end to end with the events from a foot (foot rules on the marker-derived
+ * foot rate) and the stride length from the thigh and shank (chord form):
+ * printed, and checked inside the envelope measured when this was written
+ * (docs/stride-length.md §6: -2.1..+6.4 %) */
+static void foot_end_to_end(const char* what, const gdStride* ref, const gdStride* det,
+                            const gdSpatial* r_det, double truth) {
+  if (!isfinite(det->hs_time)) {
+    printf("%s, foot events: no detected stride (the recording starts or ends inside it)\n", what);
+    return;
+  }
+  double e = r_det->length_chord / truth - 1;
+  printf("%s end to end, events from the foot: HS %+.0f ms, TO %+.0f ms; chord %+.1f %%\n", what,
+         1e3 * (det->hs_time - ref->hs_time), 1e3 * (det->to_time - ref->to_time), 100 * e);
+  GD_CHECK_MSG(fabs(e) < 0.08, "%s: %+.3f", what, e);
+}
+
 /* the strides st[ns] with the heel strikes of det[ns] and their own toe-offs
  * (how much of an end-to-end error the heel strikes alone cause) */
 static void mix_strides(gdStride* mx, const gdStride* st, const gdStride* det, size_t ns) {
@@ -450,8 +479,19 @@ static void mix_strides(gdStride* mx, const gdStride* st, const gdStride* det, s
  * rates themselves (gd_events_detect, default settings, each side apart):
  * det[q] is the detected stride whose HS lies within 0.15 s of st[q]'s (side
  * kept). Returns the number of strides matched; unmatched ones get NaN times. */
+static size_t detected_strides_on(gdStride* det, const gdStride* st, size_t ns,
+                                  const gdSpatialInput* in, const double* const rate[2],
+                                  const gdEventSettings* es);
 static size_t detected_strides(gdStride* det, const gdStride* st, size_t ns,
                                const gdSpatialInput* in) {
+  const double* const rate[2] = {in->shank_rate[0], in->shank_rate[1]};
+  return detected_strides_on(det, st, ns, in, rate, NULL);
+}
+
+/* the same with the events detected on rate[side] (e.g. a foot) with es */
+static size_t detected_strides_on(gdStride* det, const gdStride* st, size_t ns,
+                                  const gdSpatialInput* in, const double* const rate[2],
+                                  const gdEventSettings* es) {
   size_t matched = 0;
   for (size_t q = 0; q < ns; q++) {
     memset(&det[q], 0, sizeof det[q]);
@@ -459,12 +499,12 @@ static size_t detected_strides(gdStride* det, const gdStride* st, size_t ns,
     det[q].hs_time = det[q].to_time = det[q].ms_time = det[q].next_hs_time = NAN;
   }
   for (int sd = 0; sd < 2; sd++) {
-    if (!in->shank_rate[sd]) continue;
-    size_t cap = gd_events_capacity(in->n, in->rate_hz, NULL), nev = 0, nst = 0;
+    if (!rate[sd]) continue;
+    size_t cap = gd_events_capacity(in->n, in->rate_hz, es), nev = 0, nst = 0;
     gdEvent* ev = malloc(cap * sizeof *ev);
     gdStride* ds = malloc(cap * sizeof *ds);
     if (ev && ds &&
-        gd_events_detect(ev, cap, &nev, in->shank_rate[sd], in->n, in->t0, in->rate_hz, sd, NULL) ==
+        gd_events_detect(ev, cap, &nev, rate[sd], in->n, in->t0, in->rate_hz, sd, es) ==
             GD_OK &&
         gd_events_strides(ds, cap, &nst, ev, nev, sd, 2.5) == GD_OK)
       for (size_t q = 0; q < ns; q++) {
@@ -586,6 +626,16 @@ static void test_gtk(void) {
     gdSpatial rm[2];
     mix_strides(mx, st, ds, 2);
     GD_CHECK_EQ_INT(gd_spatial_compute(rm, mx, 2, &in, &chord), GD_OK);
+    /* events from the foot (heel -> 5th metatarsal markers) with the foot rules */
+    double* wf = malloc(n * sizeof(double));
+    foot_rate_2d(wf, time, gd_table_column(t, "RHEE.PosX"), gd_table_column(t, "RHEE.PosY"),
+                 gd_table_column(t, "RMT5.PosX"), gd_table_column(t, "RMT5.PosY"), n, 100.0);
+    const double* const wfr[2] = {NULL, wf};
+    gdStride dfs[2];
+    gdSpatial dfe[2];
+    detected_strides_on(dfs, st, 2, &in, wfr, &gd_events_foot_settings);
+    GD_CHECK_EQ_INT(gd_spatial_compute(dfe, dfs, 2, &in, &chord), GD_OK);
+    free(wf);
     /* the same without the bias */
     gdSpatial h0[2];
     for (size_t i = 0; i < n; i++) {
@@ -610,6 +660,7 @@ static void test_gtk(void) {
       char what[32];
       snprintf(what, sizeof what, "GTK stride %d", k);
       end_to_end(what, &st[k], &ds[k], &hu[k], &de[k], &rm[k], truth);
+      foot_end_to_end(what, &st[k], &dfs[k], &dfe[k], truth);
       GD_CHECK(fabs(truth - 1.15) < 0.05);
       /* the foot's roll-over matters: the point foot falls short, the rocker is within 3 % */
       GD_CHECK(pf[k].length_fk < 0.95 * truth);
@@ -773,6 +824,27 @@ static void test_pig(void) {
   gdSpatial rm[8];
   mix_strides(mx, st, ds, ns);
   GD_CHECK_EQ_INT(gd_spatial_compute(rm, mx, ns, &in, &human), GD_OK);
+  /* events from foot rates (ankle -> toe markers) with the foot rules */
+  double* wf[2];
+  for (int k = 0; k < 2; k++) {
+    double* ang = malloc(nv * sizeof(double));
+    wf[k] = malloc(nv * sizeof(double));
+    c3d_angle(ang, t, k == 0 ? "LANK" : "RANK", k == 0 ? "LTOE" : "RTOE", fwd, nv);
+    fill_gaps(ang, nv);
+    gd_filter_zerolag(ang, ang, nv, GD_LOWPASS, 2, 6.0, rate);
+    gd_filter_derivative(wf[k], time, ang, nv);
+    free(ang);
+  }
+  const double* const wfr[2] = {wf[0], wf[1]};
+  gdStride dfs[8];
+  gdSpatial dfe[8];
+  size_t nfm = detected_strides_on(dfs, st, ns, &in, wfr, &gd_events_foot_settings);
+  GD_CHECK_EQ_INT(gd_spatial_compute(dfe, dfs, ns, &in, &human), GD_OK);
+  GD_CHECK_EQ_INT(nfm, ns);
+  for (size_t k = 0; k < ns; k++)
+    foot_end_to_end(st[k].side == GD_LEFT ? "gait-pig L" : "gait-pig R", &st[k], &dfs[k], &dfe[k],
+                    st[k].side == GD_LEFT ? 1.3054 : 1.2714);
+  free(wf[0]), free(wf[1]);
   for (size_t k = 0; k < ns; k++) {
     double truth = st[k].side == GD_LEFT ? 1.3054 : 1.2714;
     end_to_end(st[k].side == GD_LEFT ? "gait-pig L" : "gait-pig R", &st[k], &ds[k], &hu[k], &de[k],
@@ -949,6 +1021,24 @@ static void test_osim(void) {
     gdSpatial de[8];
     GD_CHECK(detected_strides(ds, st, ns, &in) >= 1);
     GD_CHECK_EQ_INT(gd_spatial_compute(de, ds, ns, &in, &human), GD_OK);
+    /* events from the feet (heel -> toe tip markers) with the foot rules */
+    double* wf[2];
+    for (int k = 0; k < 2; k++) {
+      char a[4][48];
+      snprintf(a[0], sizeof a[0], "%s.Heel_x_mm", side_name[k]);
+      snprintf(a[1], sizeof a[1], "%s.Heel_y_mm", side_name[k]);
+      snprintf(a[2], sizeof a[2], "%s.Toe.Tip_x_mm", side_name[k]);
+      snprintf(a[3], sizeof a[3], "%s.Toe.Tip_y_mm", side_name[k]);
+      wf[k] = malloc(n * sizeof(double));
+      foot_rate_2d(wf[k], time, gd_table_column(t, a[0]), gd_table_column(t, a[1]), gd_table_column(t, a[2]),
+                   gd_table_column(t, a[3]), n, rate);
+    }
+    const double* const wfr[2] = {wf[0], wf[1]};
+    gdStride dfs[8];
+    gdSpatial dfe[8];
+    detected_strides_on(dfs, st, ns, &in, wfr, &gd_events_foot_settings);
+    GD_CHECK_EQ_INT(gd_spatial_compute(dfe, dfs, ns, &in, &human), GD_OK);
+    free(wf[0]), free(wf[1]);
     gdStride mx[8];
     gdSpatial rm[8];
     mix_strides(mx, st, ds, ns);
@@ -957,6 +1047,7 @@ static void test_osim(void) {
       int k = st[q].side == GD_LEFT ? 0 : 1;
       double T = st[q].next_hs_time - st[q].hs_time, truth = belt[k] * T;
       end_to_end(k ? "subject01 R" : "subject01 L", &st[q], &ds[q], &hu[q], &de[q], &rm[q], truth);
+      foot_end_to_end(k ? "subject01 R" : "subject01 L", &st[q], &dfs[q], &dfe[q], truth);
       printf(
           "subject01 %s stride %.3f-%.3f s (belt %.3f m/s): truth %.4f m; chord %+.1f %%, "
           "point-foot %s %+.1f %%,"
