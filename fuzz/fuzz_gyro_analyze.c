@@ -318,9 +318,10 @@ static void check_spatial(const gdGaitResult* r, const FuzzRec* f) {
 /* the streaming detector over each projected shank (or foot) rate */
 static void check_stream(const gdGaitResult* r, int nonfinite_at) {
   for (int s = 0; s < 2; s++) {
-    const double* w = r->w[s][GD_SHANK] ? r->w[s][GD_SHANK] : r->w[s][GD_FOOT];
+    int foot = r->event_segment[s] == GD_FOOT;
+    const double* w = foot ? r->w[s][GD_FOOT] : r->w[s][GD_SHANK];
     if (!w) continue;
-    gdEventStreamSettings es = gd_events_stream_default_settings;
+    gdEventStreamSettings es = foot ? gd_events_stream_foot_settings : gd_events_stream_default_settings;
     es.rate_hz = r->rate_hz;
     if (!(es.lowpass_hz < 0.45 * es.rate_hz)) {
       gdEventStream d0;

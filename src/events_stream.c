@@ -2,9 +2,10 @@
  * O(1) per sample). A causal 2nd-order Butterworth low-pass feeds a
  * hysteresis extremum tracker; confirmed peaks and valleys are labelled MS,
  * TO and HS by the rules of the offline detector (Salarian et al. 2004):
- * MS = peak above ms_min_rate, HS = first valley after MS, TO = last valley
- * below to_max_rate before MS. Event times are corrected for the filter's
- * low-frequency group delay. */
+ * MS = peak above ms_min_rate, HS = first valley after MS (foot sensors:
+ * the first downward zero crossing), TO = last valley below to_max_rate
+ * before MS. Event times are corrected for the filter's low-frequency group
+ * delay. */
 #include <math.h>
 
 #include "gaitdyn/events.h"
@@ -12,20 +13,13 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
-const gdEventStreamSettings gd_events_stream_default_settings = {
-    .rate_hz = 100.0,
-    .lowpass_hz = 15.0,
-    .hysteresis = 20.0 * DEG,
-    .max_confirm = 0.15,
-    .ms_min_rate = 50.0 * DEG,
-    .to_max_rate = -20.0 * DEG,
-    .to_refine = 0.0,
-    .hs_max_rate = 0.0,
-    .hs_min_delay = 0.05,
-    .hs_window = 1.5,
-    .to_window = 1.5,
-    .ms_min_interval = 0.5,
-};
+#define STREAM_RULES                                                                      \
+  .rate_hz = 100.0, .lowpass_hz = 15.0, .hysteresis = 20.0 * DEG, .max_confirm = 0.15,    \
+  .ms_min_rate = 50.0 * DEG, .to_max_rate = -20.0 * DEG, .to_refine = 0.0, .hs_max_rate = 0.0, \
+  .hs_min_delay = 0.05, .hs_window = 1.5, .to_window = 1.5, .ms_min_interval = 0.5
+
+const gdEventStreamSettings gd_events_stream_default_settings = {STREAM_RULES, .hs_zero_crossing = 0};
+const gdEventStreamSettings gd_events_stream_foot_settings = {STREAM_RULES, .hs_zero_crossing = 1};
 
 /* low-frequency group delay of a biquad cascade, samples:
  * τ(0) = Σ k·b_k / Σ b_k − Σ k·a_k / Σ a_k per section */
@@ -101,10 +95,10 @@ static int on_peak(gdEventStream* d, double pos, gdEvent* out) {
   return k;
 }
 
-/* a confirmed valley: HS after MS, else a TO candidate */
+/* a confirmed valley: HS after MS (valley rule), else a TO candidate */
 static int on_valley(gdEventStream* d, double pos, gdEvent* out) {
   double r = d->s.rate_hz;
-  if (d->hs_pending) {
+  if (d->hs_pending && !d->s.hs_zero_crossing) {
     double dt = (double)(d->ext_idx - d->ms_idx) / r;
     if (dt >= d->s.hs_min_delay && dt <= d->s.hs_window && d->ext_val < d->s.hs_max_rate) {
       emit(d, out, GD_EVENT_HS, pos);
@@ -152,6 +146,14 @@ int gd_events_stream_step(gdEventStream* d, double w, gdEvent out[3]) {
       d->seek_max = 1;
       d->ext_val = y, d->ext_idx = i, d->ext_left = d->y_prev, d->ext_right = y;
     }
+  }
+
+  /* foot rule: HS where the rate crosses zero downwards after MS (interpolated) */
+  if (d->s.hs_zero_crossing && d->hs_pending && i >= 1 && d->y_prev >= 0 && y < 0 &&
+      (double)(i - d->ms_idx) >= d->s.hs_min_delay * d->s.rate_hz) {
+    emit(d, out + k++, GD_EVENT_HS, (double)(i - 1) + d->y_prev / (d->y_prev - y));
+    d->hs_pending = 0;
+    d->to_ok = 0;
   }
 
   /* TO refinement: a local minimum of the rising rate (toe-release dip)

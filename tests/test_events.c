@@ -317,6 +317,47 @@ static void test_stream(void) {
   GD_CHECK_EQ_INT(extra, 0);
   GD_CHECK(maxabs < 0.020);
 
+  /* the foot rule (HS at the downward zero crossing after MS): streaming and
+   * offline agree, every HS comes before the valley's, and the latency of a
+   * crossing is the filter's delay plus a sample, far below the bound */
+  gdEventSettings fo = gd_events_foot_settings;
+  static gdEvent offf[512], strf[512];
+  size_t nofff = 0, nsf = 0;
+  GD_CHECK_EQ_INT(gd_events_detect(offf, 512, &nofff, sig, N, 0, RATE, 0, &fo), GD_OK);
+  gdEventStreamSettings sf = gd_events_stream_foot_settings;
+  sf.rate_hz = RATE;
+  GD_CHECK_EQ_INT(gd_events_stream_init(&d, &sf), GD_OK);
+  double hs_lat = 0;
+  before = n_alloc;
+  for (size_t i = 0; i < N; i++) {
+    gdEvent o[3];
+    int k = gd_events_stream_step(&d, sig[i], o);
+    for (int j = 0; j < k && nsf < 512; j++) {
+      if (o[j].type == GD_EVENT_HS) hs_lat = fmax(hs_lat, (double)i / RATE - o[j].time);
+      strf[nsf++] = o[j];
+    }
+  }
+  GD_CHECK_EQ_INT(n_alloc - before, 0);
+  for (size_t j = 0; j < nofff; j++) ref[j] = (truthEv){offf[j].time, offf[j].type};
+  compare(strf, nsf, ref, nofff, &maxabs, &mean, &missed, &extra);
+  printf("stream vs offline, foot rule: max|diff| %.2f ms, mean %+.2f ms; HS latency %.0f ms\n", 1e3 * maxabs,
+         1e3 * mean, 1e3 * hs_lat);
+  GD_CHECK_EQ_INT(missed, 0);
+  GD_CHECK_EQ_INT(extra, 0);
+  GD_CHECK(maxabs < 0.020);
+  GD_CHECK(hs_lat > 0 && hs_lat <= (d.delay + 2.0) / RATE + 1e-9);
+  size_t nhs_before_valley = 0, nhs = 0;
+  for (size_t j = 0; j < nsf; j++) {
+    if (strf[j].type != GD_EVENT_HS) continue;
+    nhs++;
+    for (size_t q = 0; q < ns; q++)
+      if (str[q].type == GD_EVENT_HS && str[q].time > strf[j].time && str[q].time - strf[j].time < 0.3) {
+        nhs_before_valley++;
+        break;
+      }
+  }
+  GD_CHECK(nhs > 5 && nhs_before_valley == nhs);
+
   /* standing noise: no events; NaN samples are held, no events from them */
   GD_CHECK_EQ_INT(gd_events_stream_init(&d, &s), GD_OK);
   unsigned long long q = 9;

@@ -173,6 +173,9 @@ int main(void) {
   GD_CHECK_EQ_INT(nic[0] + nic[1], 57);
 
   score total[3][2]; /* [variant][HS/TO] */
+  score stot[2];     /* the streaming detector with the foot rules [HS/TO] */
+  double worst_latency[2] = {0, 0}, bound[2] = {0, 0};
+  memset(stot, 0, sizeof stot);
   static const char* vname[3] = {"valley HS, valley TO", "zero-x HS, valley TO", "zero-x HS, zero-x TO"};
   memset(total, 0, sizeof total);
   size_t n = imu->nrows;
@@ -233,7 +236,41 @@ int main(void) {
         T[e]->max_abs = fmax(T[e]->max_abs, S[e]->max_abs);
       }
     }
+
+    /* the streaming detector (per-sample core) with the foot rules, sample by sample */
+    gdEventStreamSettings ss = gd_events_stream_foot_settings;
+    ss.rate_hz = FS;
+    gdEventStream d;
+    GD_CHECK_EQ_INT(gd_events_stream_init(&d, &ss), GD_OK);
+    static gdEvent sev[1024];
+    size_t ns = 0;
+    for (size_t i = 0; i < n; i++) {
+      gdEvent out[3];
+      int m = gd_events_stream_step(&d, w[i], out);
+      for (int q = 0; q < m && ns < 1024; q++) {
+        int ty = out[q].type == GD_EVENT_HS ? 0 : out[q].type == GD_EVENT_TO ? 1 : -1;
+        if (ty >= 0) {
+          worst_latency[ty] = fmax(worst_latency[ty], (double)i / FS - out[q].time);
+          bound[ty] = gd_events_stream_max_delay(&d, out[q].type);
+        }
+        sev[ns] = out[q];
+        sev[ns++].side = s;
+      }
+    }
+    score hs = {0}, to = {0};
+    score_events(&hs, sev, ns, GD_EVENT_HS, ic[s], nic[s], lo[s], hi[s]);
+    score_events(&to, sev, ns, GD_EVENT_TO, tc[s], ntc[s], lo[s], hi[s]);
+    score* S2[2] = {&hs, &to};
+    for (int e = 0; e < 2; e++) {
+      stot[e].truth += S2[e]->truth, stot[e].matched += S2[e]->matched, stot[e].extra += S2[e]->extra;
+      stot[e].sum_abs += S2[e]->sum_abs, stot[e].sum_signed += S2[e]->sum_signed;
+      stot[e].max_abs = fmax(stot[e].max_abs, S2[e]->max_abs);
+    }
   }
+  print_score("ALL streaming, foot rules IC", &stot[0]);
+  print_score("ALL streaming, foot rules TC", &stot[1]);
+  printf("streaming latency: HS worst %.1f ms (bound %.1f ms), TO worst %.1f ms (bound %.1f ms)\n",
+         1e3 * worst_latency[0], 1e3 * bound[0], 1e3 * worst_latency[1], 1e3 * bound[1]);
   for (int v = 0; v < 3; v++) {
     char lab[64];
     snprintf(lab, sizeof lab, "ALL %s IC", vname[v]);
@@ -256,6 +293,11 @@ int main(void) {
   GD_CHECK(tc1 < tc2);
   GD_CHECK(ic1 < 0.010);
   GD_CHECK(tc1 < 0.012);
+  /* streaming, foot rules: the same contacts, HS within 10 ms, latency inside its bound */
+  GD_CHECK(stot[0].matched >= stot[0].truth - 2 && stot[1].matched >= stot[1].truth - 2);
+  GD_CHECK_MSG(stot[0].sum_abs / stot[0].matched < 0.010, "stream IC %.1f ms", 1e3 * stot[0].sum_abs / stot[0].matched);
+  GD_CHECK_MSG(stot[1].sum_abs / stot[1].matched < 0.015, "stream TC %.1f ms", 1e3 * stot[1].sum_abs / stot[1].matched);
+  GD_CHECK(worst_latency[0] <= bound[0] + 1e-9 && worst_latency[1] <= bound[1] + 1e-9);
 
   /* the same through the whole pipeline, blind, in both frames of the data set */
   const double* ml[2] = {gd_table_column(imu, "left_sensor_gyr_y"), gd_table_column(imu, "right_sensor_gyr_y")};

@@ -152,10 +152,18 @@ typedef struct gdEventStreamSettings {
   double hs_window;       /* s after MS within which HS must come (1.5 s) */
   double to_window;       /* s before MS within which TO must lie (1.5 s) */
   double ms_min_interval; /* s between MS peaks (0.5 s) */
+  int hs_zero_crossing;   /* 1: HS where the filtered rate crosses zero downwards after MS (foot
+                             sensors: the contact comes before the foot-slap valley; reported at
+                             the crossing, the filter's delay being the only latency); 0: HS at
+                             the first valley after MS (shank, default) */
 } gdEventStreamSettings;
 
-/* Defaults; rate_hz = 100 (set it). */
+/* Defaults (shank sensors); rate_hz = 100 (set it). */
 GD_API extern const gdEventStreamSettings gd_events_stream_default_settings;
+
+/* Foot sensors: the defaults with hs_zero_crossing = 1, as the offline foot
+ * rules (gd_events_foot_settings). */
+GD_API extern const gdEventStreamSettings gd_events_stream_foot_settings;
 
 /* Caller-owned state (members private). */
 typedef struct gdEventStream {
@@ -193,7 +201,8 @@ GD_API gdStatus gd_events_stream_init(gdEventStream* d, const gdEventStreamSetti
  * has moved `hysteresis` back from it or after max_confirm; a confirmed peak
  * above ms_min_rate (and ms_min_interval after the last) is MS, and the last
  * valley below to_max_rate since the previous HS becomes its TO (reported
- * together); the first valley confirmed between MS and MS + hs_window is HS. */
+ * together); the first valley confirmed between MS and MS + hs_window is HS
+ * (with hs_zero_crossing: the first downward zero crossing there, at once). */
 GD_API int gd_events_stream_step(gdEventStream* d, double w, gdEvent out[3]);
 
 /* Upper bound of the latency, s, between an event (at its reported time)
