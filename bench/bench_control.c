@@ -19,6 +19,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_clock.h"
 #include "gaitdyn/control.h"
 #ifndef GD_USE_SINGLE
 #include "gaitdyn/dynamics.h"
@@ -29,12 +30,6 @@
 #define NIN 4096 /* input ring */
 
 static gdCtrlSample inputs[NIN];
-
-static double now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts); /* CPU time: robust to a loaded machine */
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* synthetic walking at 1 s cycles, 1 kHz */
 static void make_inputs(void) {
@@ -83,9 +78,9 @@ static double run_steps(const gdCtrlSettings* s, long n) {
 static double time_steps(const gdCtrlSettings* s, long n, double* sink) {
   double best = 1e30;
   for (int r = 0; r < 5; r++) {
-    double t0 = now();
+    double t0 = bench_thread_cpu_s();
     *sink += run_steps(s, n);
-    double dt = now() - t0;
+    double dt = bench_thread_cpu_s() - t0;
     if (dt < best) best = dt;
   }
   return best / n * 1e9;
@@ -102,13 +97,13 @@ static double time_rk4(const gdModel* m, long n, double* sink) {
     d.q[1] = 0.87;
     d.qd[0] = 2.5;
     d.qd[1] = 1.5;
-    double t0 = now();
+    double t0 = bench_thread_cpu_s();
     for (long i = 0; i < n; i++) {
       d.tau_knee = 0.001 * (double)(i & 15);
       gd_integrate_rk4(m, &d, 1e-3);
       if (i % 800 == 799) d.q[0] = -0.17, d.q[1] = 0.87, d.qd[0] = 2.5, d.qd[1] = 1.5;
     }
-    double dt = now() - t0;
+    double dt = bench_thread_cpu_s() - t0;
     *sink += d.q[0];
     if (dt < best) best = dt;
   }
@@ -184,9 +179,9 @@ int main(int argc, char** argv) {
   gdSwingResult r;
   double best = 1e30;
   for (int i = 0; i < 200; i++) {
-    double t0 = now();
+    double t0 = bench_thread_cpu_s();
     gd_swing_run(&m, &ss, &cs, &r, NULL, 0, NULL, NULL, 0);
-    double dt = now() - t0;
+    double dt = bench_thread_cpu_s() - t0;
     if (dt < best) best = dt;
   }
   sink += r.min_clearance;

@@ -14,6 +14,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_clock.h"
 #include "gaitdyn/gait.h"
 #include "gaitdyn/io.h"
 #include "io/io_internal.h"
@@ -24,12 +25,6 @@
 
 #define RATE 100.0
 #define SECONDS 3600.0
-
-static double now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* the whole file in memory (for the parse-only passes) */
 static char* slurp(const char* path, size_t* len) {
@@ -105,7 +100,7 @@ int main(void) {
   double check[2] = {0, 0};
   for (int rep = 0; rep < 3; rep++) {
     /* 0: bytes and lines */
-    double t0 = now();
+    double t0 = bench_process_cpu_s();
     size_t lines = 0;
     FILE* g = fopen(path, "rb");
     static char buf[1 << 16];
@@ -113,35 +108,35 @@ int main(void) {
     while (g && (k = fread(buf, 1, sizeof buf, g)) > 0)
       for (size_t i = 0; i < k; i++) lines += buf[i] == '\n';
     if (g) fclose(g);
-    best[0] = fmin(best[0], now() - t0);
+    best[0] = fmin(best[0], bench_process_cpu_s() - t0);
     if (lines != n + 1) fprintf(stderr, "bench_csv_read: %zu lines, expected %zu\n", lines, n + 1);
     /* 1, 2: strtod and gdi_parse_number over every field */
     char* text = slurp(path, &len);
     if (!text) return 1;
     for (int w = 0; w < 2; w++) {
-      t0 = now();
+      t0 = bench_process_cpu_s();
       check[w] = parse_all(text, w, &nf);
-      best[1 + w] = fmin(best[1 + w], now() - t0);
+      best[1 + w] = fmin(best[1 + w], bench_process_cpu_s() - t0);
     }
     free(text);
     /* 3: the table */
-    t0 = now();
+    t0 = bench_process_cpu_s();
     gdTable* tab = NULL;
     char err[512] = "";
     if (gd_csv_read(path, NULL, &tab, err, sizeof err) != GD_OK) {
       fprintf(stderr, "bench_csv_read: %s\n", err);
       return 1;
     }
-    best[3] = fmin(best[3], now() - t0);
+    best[3] = fmin(best[3], bench_process_cpu_s() - t0);
     gd_table_free(tab);
     /* 4: the gyroscope reader */
-    t0 = now();
+    t0 = bench_process_cpu_s();
     gdGaitRecording rec;
     if (gd_gait_read_csv(&rec, path, NULL, err, sizeof err) != GD_OK) {
       fprintf(stderr, "bench_csv_read: %s\n", err);
       return 1;
     }
-    best[4] = fmin(best[4], now() - t0);
+    best[4] = fmin(best[4], bench_process_cpu_s() - t0);
     gd_gait_recording_free(&rec);
   }
   remove(path);

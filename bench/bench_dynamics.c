@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "bench_clock.h"
 #include "../tests/dyn_models.h"
 #include "gaitdyn/dynamics.h"
 #ifdef GD_HAVE_MUJOCO
@@ -18,23 +19,6 @@
 
 /* the thread's CPU time: on a shared machine this leaves out the time the
  * thread waited for a core (wall time includes it) */
-static double now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-/* best of a few repetitions of fn, seconds */
-#define BEST_OF(reps, secs, ...)               \
-  do {                                         \
-    secs = 1e300;                              \
-    for (int r_ = 0; r_ < (reps); r_++) {      \
-      const double t0_ = now();                \
-      __VA_ARGS__;                             \
-      const double t_ = now() - t0_;           \
-      if (t_ < secs) secs = t_;                \
-    }                                          \
-  } while (0)
 
 int main(void) {
   gdModel m = dyn_leg_model();
@@ -50,7 +34,7 @@ int main(void) {
 
   /* per-sample inverse dynamics */
   const int loops = 200;
-  BEST_OF(5, t, {
+  BENCH_BEST_OF(5, t, {
     double acc = 0;
     for (int l = 0; l < loops; l++)
       for (int i = 0; i < NSTATE; i++) {
@@ -61,7 +45,7 @@ int main(void) {
   });
   const double ns_inv = 1e9 * t / (loops * (double)NSTATE);
   printf("gd_inverse per sample:        %8.1f ns\n", ns_inv);
-  BEST_OF(5, t, {
+  BENCH_BEST_OF(5, t, {
     double acc = 0;
     for (int l = 0; l < loops; l++)
       for (int i = 0; i < NSTATE; i++) {
@@ -82,22 +66,22 @@ int main(void) {
     qt[i] = s->q[0] + 1e-7 * (double)(i / NSTATE), qs[i] = s->q[1];
     qdt[i] = s->qd[0], qds[i] = s->qd[1], qddt[i] = s->qdd[0], qdds[i] = s->qdd[1];
   }
-  BEST_OF(5, t, gd_inverse_batch(&m, NBATCH, qt, qs, qdt, qds, qddt, qdds, NULL, th, tk));
+  BENCH_BEST_OF(5, t, gd_inverse_batch(&m, NBATCH, qt, qs, qdt, qds, qddt, qdds, NULL, th, tk));
   const double msps_batch = NBATCH / t / 1e6;
   printf("gd_inverse_batch (%u M):      %8.1f M samples/s (%.2f ns/sample)\n", NBATCH >> 20,
          msps_batch, 1e9 * t / NBATCH);
   /* with the default orifice damper (scalar damper pass) */
   gdModel mdamp = m;
   mdamp.damper = gd_damper_default;
-  BEST_OF(3, t, gd_inverse_batch(&mdamp, NBATCH, qt, qs, qdt, qds, qddt, qdds, NULL, th, tk));
+  BENCH_BEST_OF(3, t, gd_inverse_batch(&mdamp, NBATCH, qt, qs, qdt, qds, qddt, qdds, NULL, th, tk));
   printf("gd_inverse_batch with damper: %8.1f M samples/s\n", NBATCH / t / 1e6);
   /* 1 M samples (64 MB of inputs and outputs) */
-  BEST_OF(5, t, gd_inverse_batch(&m, NBATCH / 4, qt, qs, qdt, qds, qddt, qdds, NULL, th, tk));
+  BENCH_BEST_OF(5, t, gd_inverse_batch(&m, NBATCH / 4, qt, qs, qdt, qds, qddt, qdds, NULL, th, tk));
   const double msps_1m = NBATCH / 4 / t / 1e6;
   printf("gd_inverse_batch (1 M):       %8.1f M samples/s (64 B of arrays per sample)\n", msps_1m);
-  BEST_OF(5, t, gd_inverse_batch(&m, NBATCH, qt, qs, qdt, qds, qddt, qdds, NULL, th, tk));
+  BENCH_BEST_OF(5, t, gd_inverse_batch(&m, NBATCH, qt, qs, qdt, qds, qddt, qdds, NULL, th, tk));
   /* the same samples through the per-sample path, as a check and baseline */
-  BEST_OF(3, t, {
+  BENCH_BEST_OF(3, t, {
     double acc = 0;
     for (size_t i = 0; i < NBATCH; i++) {
       gdData d;
@@ -118,7 +102,7 @@ int main(void) {
   gd_data_init(&d);
   d.q[0] = 0.6, d.q[1] = 0.4;
   const int nstep = 1000000;
-  BEST_OF(3, t, {
+  BENCH_BEST_OF(3, t, {
     for (int k = 0; k < nstep; k++) gd_integrate_rk4(&m, &d, 1e-3);
     sink += d.q[0];
   });
@@ -133,7 +117,7 @@ int main(void) {
     return 1;
   }
   mjData* md = mj_makeData(mm);
-  BEST_OF(5, t, {
+  BENCH_BEST_OF(5, t, {
     double acc = 0;
     for (int l = 0; l < loops / 4; l++)
       for (int i = 0; i < NSTATE; i++) {
@@ -150,7 +134,7 @@ int main(void) {
   mj_resetData(mm, md);
   md->qpos[0] = 0.6, md->qpos[1] = 1.0;
   const int nmj = 200000;
-  BEST_OF(3, t, {
+  BENCH_BEST_OF(3, t, {
     for (int k = 0; k < nmj; k++) mj_step(mm, md);
     sink += md->qpos[0];
   });

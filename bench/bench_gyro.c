@@ -14,6 +14,7 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include "bench_clock.h"
 #include "gaitdyn/events.h"
 #include "gaitdyn/gait.h"
 #include "gaitdyn/virtual_imu.h"
@@ -25,14 +26,6 @@
 #define RATE 100.0
 #define HOURS 24.0
 #define STRIDE 1.1
-
-/* CPU time of this process (the machine may be shared: wall time is
- * printed too where it matters) */
-static double now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static long peak_rss_kb(void) {
   struct rusage u;
@@ -79,24 +72,24 @@ int main(void) {
   ss.rate_hz = RATE;
   gdEventStream d;
   gd_events_stream_init(&d, &ss);
-  double th, sh, t0 = now(), gen = 0;
+  double th, sh, t0 = bench_process_cpu_s(), gen = 0;
   int walk;
   long nev = 0, rss_1h = 0;
   /* the cost of making the samples, to subtract */
-  double g0 = now(), acc = 0;
+  double g0 = bench_process_cpu_s(), acc = 0;
   for (size_t i = 0; i < n; i++) {
     rates((double)i / RATE, 0, &th, &sh, &walk);
     acc += sh;
   }
-  gen = now() - g0;
-  t0 = now();
+  gen = bench_process_cpu_s() - g0;
+  t0 = bench_process_cpu_s();
   for (size_t i = 0; i < n; i++) {
     rates((double)i / RATE, 0, &th, &sh, &walk);
     gdEvent o[3];
     nev += gd_events_stream_step(&d, sh, o);
     if (i == (size_t)(3600 * RATE)) rss_1h = peak_rss_kb();
   }
-  double ts = now() - t0 - gen;
+  double ts = bench_process_cpu_s() - t0 - gen;
   long rss_24h = peak_rss_kb();
   printf("streaming: %ld events, %.1f ns/sample (sample generation %.1f ns subtracted; checksum %.0f)\n", nev,
          1e9 * ts / (double)n, 1e9 * gen / (double)n, acc);
@@ -133,12 +126,12 @@ int main(void) {
   }
 
   /* baseline: one plain pass over all samples */
-  t0 = now();
+  t0 = bench_process_cpu_s();
   double sum = 0;
   for (int s = 0; s < 2; s++)
     for (int g = 0; g < 2; g++)
       for (size_t i = 0; i < 3 * n; i++) sum += x[s][g][i];
-  double tb = now() - t0;
+  double tb = bench_process_cpu_s() - t0;
 
   /* the offline pipeline */
   gdGaitInput in;
@@ -149,9 +142,9 @@ int main(void) {
   gdGaitResult r;
   long rss_in = peak_rss_kb();
   double s0 = sys_time();
-  t0 = now();
+  t0 = bench_process_cpu_s();
   gdStatus st = gd_gait_analyze(&r, &in, NULL);
-  double tp = now() - t0, tsys = sys_time() - s0;
+  double tp = bench_process_cpu_s() - t0, tsys = sys_time() - s0;
   long rss_out = peak_rss_kb();
   printf("baseline pass: %.3f s (checksum %.3g)\n", tb, sum);
   printf("offline pipeline: status %d, %.3f s = %.1f x baseline; %zu events, %zu strides, %d bouts, "

@@ -12,16 +12,11 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_clock.h"
 #include "gaitdyn/spatial.h"
 #include "gaitdyn/synth.h"
 
 #define HOURS 24.0
-
-static double cpu_s(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 int main(void) {
   /* one walker with a 1 s stride (100 samples) to tile */
@@ -82,15 +77,15 @@ int main(void) {
   in.rate_hz = 100.0;
 
   /* baseline: trapezoid sums of the four signals */
-  double t0 = cpu_s(), acc = 0.0;
+  double t0 = bench_process_cpu_s(), acc = 0.0;
   for (int k = 0; k < 2; k++)
     for (int j = 0; j < 2; j++)
       for (size_t i = 0; i + 1 < n; i++) acc += 0.005 * (w[k][j][i] + w[k][j][i + 1]);
-  double tb = cpu_s() - t0;
+  double tb = bench_process_cpu_s() - t0;
 
-  t0 = cpu_s();
+  t0 = bench_process_cpu_s();
   gdStatus rc = gd_spatial_compute(res, st, nst, &in, NULL);
-  double tc = cpu_s() - t0;
+  double tc = bench_process_cpu_s() - t0;
   double e = 0.0;
   size_t ok = 0;
   for (size_t q = 0; q < nst; q++)

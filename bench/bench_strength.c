@@ -9,29 +9,13 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "bench_clock.h"
 #include "gaitdyn/capacity.h"
 #include "gaitdyn/dynamics.h"
 #include "gaitdyn/model.h"
 #include "gaitdyn/mvt.h"
 
 #define N 4096
-
-static double now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-#define BEST_OF(reps, secs, ...)          \
-  do {                                    \
-    secs = 1e300;                         \
-    for (int r_ = 0; r_ < (reps); r_++) { \
-      const double t0_ = now();           \
-      __VA_ARGS__;                        \
-      const double t_ = now() - t0_;      \
-      if (t_ < secs) secs = t_;           \
-    }                                     \
-  } while (0)
 
 int main(void) {
   static double ang[N], vel[N], tau[N], t[N];
@@ -61,7 +45,7 @@ int main(void) {
   volatile double sink = 0;
   const int loops = 200;
   double t_mvt, t_inv, t_run;
-  BEST_OF(5, t_mvt, {
+  BENCH_BEST_OF(5, t_mvt, {
     double acc = 0;
     for (int l = 0; l < loops; l++)
       for (int i = 0; i < N; i++) {
@@ -71,7 +55,7 @@ int main(void) {
       }
     sink += acc;
   });
-  BEST_OF(5, t_inv, {
+  BENCH_BEST_OF(5, t_inv, {
     double acc = 0;
     for (int l = 0; l < loops; l++)
       for (int i = 0; i < N; i++) {
@@ -82,7 +66,7 @@ int main(void) {
   });
   double hs[] = {0.0, 10.0, 20.0, 30.0, 40.0};
   gdCapacityInput in = {GD_MVT_KNEE, N, t, ang, vel, tau, hs, 5, NULL, 0};
-  BEST_OF(5, t_run, {
+  BENCH_BEST_OF(5, t_run, {
     gdCapacityResult* r = NULL;
     gd_capacity_run(&s, &in, NULL, &r, NULL, 0);
     if (r) sink += r->peak;
