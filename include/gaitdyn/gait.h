@@ -104,7 +104,8 @@ typedef struct gdGaitResult {
                                  3-axis shank) */
   int nbout;                  /* walking bouts */
   size_t n_turn;              /* strides flagged as turns */
-  double still_s;             /* s, still (standing/lying) time of the shanks, the larger */
+  double still_s;             /* s, still (standing/lying) time of the legs' event sensors (shank or
+                                 foot), the larger */
 } gdGaitResult;
 
 /* Run the pipeline. s may be NULL. *r is overwritten (free a previous one).
