@@ -16,6 +16,7 @@
 #include "gaitdyn/io.h"
 #include "gaitdyn/spatial.h"
 #include "gaitdyn/temporal.h"
+#include "gaitdyn/zupt.h"
 #include "progress.h"
 
 #ifndef M_PI
@@ -46,7 +47,9 @@ static void help(FILE* f) {
           "                                          shank give stride length; 1-3 axes per sensor\n"
           "                                          (with a foot, the leg's events come from the\n"
           "                                          foot: docs/gyro.md section 3.2)\n"
-          "  {left,right}_{thigh,shank,foot}_acc_{x,y,z}_m_s2   accepted, not used\n"
+          "  {left,right}_{thigh,shank,foot}_acc_{x,y,z}_m_s2   a 3-axis foot accelerometer gives\n"
+          "                                          the stride length of a leg without a shank\n"
+          "                                          (zero-velocity updates); the others are unused\n"
           "  NaN runs up to %.1f s are interpolated; longer ones are an error.\n\n"
           "input as OpenSim .sto (.mot):\n"
           "  DataType=Vec3 (OpenSense IMU angular velocities, e.g. <base>_angular_velocity.sto):\n"
@@ -426,6 +429,36 @@ int gd_cmd_gyro(int argc, char** argv) {
       goto done;
     }
   }
+
+  /* legs with a 3-axis foot gyroscope and accelerometer but no shank: stride
+   * length from the foot IMU by zero-velocity updates (zupt.h) */
+  size_t nzupt = 0;
+  {
+    double* zl = malloc((r.nst + 1) * sizeof *zl);
+    double* zv = malloc((r.nst + 1) * sizeof *zv);
+    const double* const acc[2] = {rec.acc[0][GD_FOOT], rec.acc[1][GD_FOOT]};
+    const int an[2] = {rec.acc_naxes[0][GD_FOOT], rec.acc_naxes[1][GD_FOOT]};
+    for (size_t j = 0; zl && zv && j < r.nst; j++) zl[j] = zv[j] = NAN;
+    st = zl && zv ? gd_zupt_gait(zl, zv, &nzupt, &r, gi, acc, an, NULL) : GD_ERR_NOMEM;
+    if (st == GD_OK && nzupt && !sp) {
+      sp = calloc(r.nst + 1, sizeof *sp);
+      for (size_t j = 0; sp && j < r.nst; j++) {
+        sp[j].side = r.st[j].side;
+        sp[j].stride_length = sp[j].velocity = sp[j].thigh_rot_swing = sp[j].shank_rot_swing = NAN;
+      }
+      if (!sp) st = GD_ERR_NOMEM;
+    }
+    for (size_t j = 0; st == GD_OK && sp && j < r.nst; j++)
+      if (isfinite(zl[j])) sp[j].stride_length = zl[j], sp[j].velocity = zv[j];
+    free(zl), free(zv);
+    if (st != GD_OK) {
+      fprintf(stderr, "%s: %s: foot stride length failed: %s\n", CMD, in, gd_status_str(st));
+      goto done;
+    }
+  }
+  if (nzupt && (!r.w[0][GD_SHANK] && !r.w[1][GD_SHANK]))
+    sl_note = NULL; /* every measured leg is a foot: its lengths are there */
+  if (nzupt) printf("stride length of the foot-only legs: foot IMU, zero-velocity updates (%zu strides)\n", nzupt);
 
   /* outputs: strides, events, JSON, summary */
   if (write_strides(out, &r, sp)) goto done;

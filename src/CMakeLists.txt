@@ -54,6 +54,7 @@ set(GD_LIB_SOURCES
   synth.c
   spatial.c
   anchor_acc.c
+  zupt.c
 )
 
 # the batch inverse-dynamics kernel alone gets fast-math, for glibc's vector sin/cos

@@ -31,6 +31,8 @@
 #include "virtual_imu.h"
 #include "synth.h"
 #include "spatial.h"
+#include "anchor.h"
+#include "zupt.h"
 #include "mvt.h"
 #include "capacity.h"
 #include "actuator.h"

@@ -14,6 +14,10 @@ awk -F, 'NR == 1 { print "time_s,left_foot_acc_x_m_s2,left_foot_acc_y_m_s2,left_
   "$D/imu_sample_not_rotated.csv" > feet.csv
 "$GAITDYN" gyro feet.csv -o strides.csv --events events.csv --json summary.json > summary.txt
 grep -E "foot|strides:" summary.txt | sed 's/axis (.*) by/axis by/; s/bias (.*) deg/bias deg/'
+# stride length from the foot IMUs (zero-velocity updates): the mean of each foot near the
+# mocap heel's ~1.39 m
+awk '$1 == "stride_length_m" && ($2 == "left" || $2 == "right") {
+       printf "%s stride length %s\n", $2, ($3 > 1.30 && $3 < 1.45) ? "plausible" : "OUT OF RANGE " $3 }' summary.txt
 grep -c ',HS$' events.csv | sed 's/^/HS events /'
 # each mocap contact: the nearest detected event of its kind and side within 0.15 s
 awk -F, 'FNR == 1 { next }
