@@ -38,6 +38,7 @@
 #include "gaitdyn/events.h"
 #include "gaitdyn/gait.h"
 #include "gaitdyn/spatial.h"
+#include "gaitdyn/zupt.h"
 #include "gaitdyn/synth.h"
 
 #define GD_FUZZ_MAX_N 20000
@@ -315,6 +316,41 @@ static void check_spatial(const gdGaitResult* r, const FuzzRec* f) {
   free(sp2);
 }
 
+/* foot legs: stride length by zero-velocity updates with an accelerometer made
+ * from the same samples (the gyroscope's axes turned, plus gravity on z):
+ * finite or NaN lengths, never negative; a heading change within ±π */
+static void check_zupt(const gdGaitResult* r, const FuzzRec* f) {
+  const gdGaitInput* in = &f->in;
+  double* acc[2] = {NULL, NULL};
+  int an[2] = {0, 0};
+  for (int s = 0; s < 2; s++) {
+    if (!in->gyro[s][GD_FOOT] || in->naxes[s][GD_FOOT] != 3) continue;
+    acc[s] = malloc(3 * in->n * sizeof(double));
+    GD_FUZZ_REQUIRE(acc[s] != NULL);
+    for (size_t i = 0; i < in->n; i++) {
+      const double* g = in->gyro[s][GD_FOOT] + 3 * i;
+      acc[s][3 * i] = 3.0 * g[1], acc[s][3 * i + 1] = 3.0 * g[2], acc[s][3 * i + 2] = 9.81 + 3.0 * g[0];
+    }
+    an[s] = 3;
+  }
+  double* len = malloc((r->nst + 1) * sizeof(double));
+  double* vel = malloc((r->nst + 1) * sizeof(double));
+  GD_FUZZ_REQUIRE(len && vel);
+  for (size_t j = 0; j < r->nst; j++) len[j] = vel[j] = -1.0;
+  size_t cnt = 0;
+  const double* const ca[2] = {acc[0], acc[1]};
+  GD_FUZZ_REQUIRE(gd_zupt_gait(len, vel, &cnt, r, in, ca, an, NULL) == GD_OK);
+  size_t finite = 0;
+  for (size_t j = 0; j < r->nst; j++) {
+    int foot_leg = ca[r->st[j].side] && !r->w[r->st[j].side][GD_SHANK];
+    if (!foot_leg) GD_FUZZ_REQUIRE(len[j] == -1.0 && vel[j] == -1.0); /* untouched */
+    else GD_FUZZ_REQUIRE(isnan(len[j]) || (len[j] >= 0 && isfinite(len[j]) && vel[j] >= 0));
+    finite += foot_leg && isfinite(len[j]);
+  }
+  GD_FUZZ_REQUIRE(finite == cnt);
+  free(len), free(vel), free(acc[0]), free(acc[1]);
+}
+
 /* the streaming detector over each projected shank (or foot) rate */
 static void check_stream(const gdGaitResult* r, int nonfinite_at) {
   for (int s = 0; s < 2; s++) {
@@ -387,6 +423,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   check_same(&r, &r2);
   gd_gait_free(&r2);
   check_spatial(&r, &f);
+  check_zupt(&r, &f);
   /* the streaming detector holds a non-finite sample: one NaN when the repeat byte is a multiple of 7 */
   check_stream(&r, data[3] % 7 == 0 ? (long)((size_t)data[3] * 31 % r.n) : -1);
   gd_gait_free(&r);
