@@ -638,7 +638,9 @@ static void json_gyro(cJSON* root, const gyroRes* g) {
                           "against the walker's exact truth. The walker's loading response is smooth (no "
                           "heel-strike transient), so its shank-rate valleys sit about 70 ms after its "
                           "contacts: the event errors are mostly the walker's, and the stride length with "
-                          "the exact events shows the method's own error");
+                          "the exact events shows the method's own error. The chord form loses about 0.15 % "
+                          "of stride length per ms of heel-strike delay (docs/stride-length.md section 6), "
+                          "which is most of its error with the detected events");
   const char* ty[3] = {"heel_strike", "toe_off", "mid_swing"};
   for (int k = 0; k < 3; k++) {
     cJSON* e = cJSON_AddObjectToObject(o, ty[k]);
