@@ -433,28 +433,15 @@ int gd_cmd_gyro(int argc, char** argv) {
   /* legs with a 3-axis foot gyroscope and accelerometer but no shank: stride
    * length from the foot IMU by zero-velocity updates (zupt.h) */
   size_t nzupt = 0;
-  {
-    double* zl = malloc((r.nst + 1) * sizeof *zl);
-    double* zv = malloc((r.nst + 1) * sizeof *zv);
-    const double* const acc[2] = {rec.acc[0][GD_FOOT], rec.acc[1][GD_FOOT]};
-    const int an[2] = {rec.acc_naxes[0][GD_FOOT], rec.acc_naxes[1][GD_FOOT]};
-    for (size_t j = 0; zl && zv && j < r.nst; j++) zl[j] = zv[j] = NAN;
-    st = zl && zv ? gd_zupt_gait(zl, zv, &nzupt, &r, gi, acc, an, NULL) : GD_ERR_NOMEM;
-    if (st == GD_OK && nzupt && !sp) {
-      sp = calloc(r.nst + 1, sizeof *sp);
-      for (size_t j = 0; sp && j < r.nst; j++) {
-        sp[j].side = r.st[j].side;
-        sp[j].stride_length = sp[j].velocity = sp[j].thigh_rot_swing = sp[j].shank_rot_swing = NAN;
-      }
-      if (!sp) st = GD_ERR_NOMEM;
-    }
-    for (size_t j = 0; st == GD_OK && sp && j < r.nst; j++)
-      if (isfinite(zl[j])) sp[j].stride_length = zl[j], sp[j].velocity = zv[j];
-    free(zl), free(zv);
-    if (st != GD_OK) {
-      fprintf(stderr, "%s: %s: foot stride length failed: %s\n", CMD, in, gd_status_str(st));
-      goto done;
-    }
+  if (!sp) {
+    sp = calloc(r.nst + 1, sizeof *sp);
+    if (!sp) goto done;
+    gd_spatial_init(sp, r.st, r.nst);
+  }
+  st = gd_zupt_gait(sp, &nzupt, &r, &rec, NULL);
+  if (st != GD_OK) {
+    fprintf(stderr, "%s: %s: foot stride length failed: %s\n", CMD, in, gd_status_str(st));
+    goto done;
   }
   if (nzupt && (!r.w[0][GD_SHANK] && !r.w[1][GD_SHANK]))
     sl_note = NULL; /* every measured leg is a foot: its lengths are there */

@@ -320,35 +320,36 @@ static void check_spatial(const gdGaitResult* r, const FuzzRec* f) {
  * from the same samples (the gyroscope's axes turned, plus gravity on z):
  * finite or NaN lengths, never negative; a heading change within ±π */
 static void check_zupt(const gdGaitResult* r, const FuzzRec* f) {
+  gdGaitRecording rec;
+  memset(&rec, 0, sizeof rec);
+  rec.in = f->in;
   const gdGaitInput* in = &f->in;
-  double* acc[2] = {NULL, NULL};
-  int an[2] = {0, 0};
   for (int s = 0; s < 2; s++) {
     if (!in->gyro[s][GD_FOOT] || in->naxes[s][GD_FOOT] != 3) continue;
-    acc[s] = malloc(3 * in->n * sizeof(double));
-    GD_FUZZ_REQUIRE(acc[s] != NULL);
+    double* acc = rec.acc[s][GD_FOOT] = malloc(3 * in->n * sizeof(double));
+    GD_FUZZ_REQUIRE(acc != NULL);
     for (size_t i = 0; i < in->n; i++) {
       const double* g = in->gyro[s][GD_FOOT] + 3 * i;
-      acc[s][3 * i] = 3.0 * g[1], acc[s][3 * i + 1] = 3.0 * g[2], acc[s][3 * i + 2] = 9.81 + 3.0 * g[0];
+      acc[3 * i] = 3.0 * g[1], acc[3 * i + 1] = 3.0 * g[2], acc[3 * i + 2] = 9.81 + 3.0 * g[0];
     }
-    an[s] = 3;
+    rec.acc_naxes[s][GD_FOOT] = 3;
   }
-  double* len = malloc((r->nst + 1) * sizeof(double));
-  double* vel = malloc((r->nst + 1) * sizeof(double));
-  GD_FUZZ_REQUIRE(len && vel);
-  for (size_t j = 0; j < r->nst; j++) len[j] = vel[j] = -1.0;
+  gdSpatial* sp = malloc((r->nst + 1) * sizeof *sp);
+  GD_FUZZ_REQUIRE(sp != NULL);
+  gd_spatial_init(sp, r->st, r->nst);
   size_t cnt = 0;
-  const double* const ca[2] = {acc[0], acc[1]};
-  GD_FUZZ_REQUIRE(gd_zupt_gait(len, vel, &cnt, r, in, ca, an, NULL) == GD_OK);
+  GD_FUZZ_REQUIRE(gd_zupt_gait(sp, &cnt, r, &rec, NULL) == GD_OK);
   size_t finite = 0;
   for (size_t j = 0; j < r->nst; j++) {
-    int foot_leg = ca[r->st[j].side] && !r->w[r->st[j].side][GD_SHANK];
-    if (!foot_leg) GD_FUZZ_REQUIRE(len[j] == -1.0 && vel[j] == -1.0); /* untouched */
-    else GD_FUZZ_REQUIRE(isnan(len[j]) || (len[j] >= 0 && isfinite(len[j]) && vel[j] >= 0));
-    finite += foot_leg && isfinite(len[j]);
+    int side = r->st[j].side, foot_leg = rec.acc[side][GD_FOOT] && !r->w[side][GD_SHANK];
+    double L = sp[j].stride_length, v = sp[j].velocity;
+    if (!foot_leg) GD_FUZZ_REQUIRE(isnan(L) && isnan(v)); /* untouched */
+    else GD_FUZZ_REQUIRE(isnan(L) || (L >= 0 && isfinite(L) && v >= 0));
+    GD_FUZZ_REQUIRE(sp[j].side == side && isnan(sp[j].length_chord));
+    finite += foot_leg && isfinite(L);
   }
   GD_FUZZ_REQUIRE(finite == cnt);
-  free(len), free(vel), free(acc[0]), free(acc[1]);
+  free(sp), free(rec.acc[0][GD_FOOT]), free(rec.acc[1][GD_FOOT]);
 }
 
 /* the streaming detector over each projected shank (or foot) rate */

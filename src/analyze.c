@@ -1196,29 +1196,18 @@ static gdStatus run_gyro_file(const gdModel* m, const char* path, const char* di
     if (st != GD_OK && st != GD_ERR_NOMEM) gdi_errf(err, err_sz, st, "%s: stride length failed: %s", path, gd_status_str(st));
   }
   /* foot-only legs with a 3-axis accelerometer: stride length by zero-velocity updates (zupt.h) */
+  if (st == GD_OK && !sp) {
+    sp = gdi_calloc(r.nst + 1, sizeof *sp);
+    if (sp) gd_spatial_init(sp, r.st, r.nst);
+    else st = GD_ERR_NOMEM;
+  }
   if (st == GD_OK) {
-    double* zl = gdi_malloc((r.nst + 1) * sizeof *zl);
-    double* zv = gdi_malloc((r.nst + 1) * sizeof *zv);
-    const double* const acc[2] = {rec.acc[0][GD_FOOT], rec.acc[1][GD_FOOT]};
-    const int an[2] = {rec.acc_naxes[0][GD_FOOT], rec.acc_naxes[1][GD_FOOT]};
     size_t nz = 0;
-    for (size_t j = 0; zl && zv && j < r.nst; j++) zl[j] = zv[j] = NAN;
-    st = zl && zv ? gd_zupt_gait(zl, zv, &nz, &r, &rec.in, acc, an, NULL) : GD_ERR_NOMEM;
-    if (st == GD_OK && nz && !sp) {
-      sp = gdi_calloc(r.nst + 1, sizeof *sp);
-      for (size_t j = 0; sp && j < r.nst; j++) {
-        sp[j].side = r.st[j].side;
-        sp[j].stride_length = sp[j].velocity = sp[j].thigh_rot_swing = sp[j].shank_rot_swing = NAN;
-      }
-      if (!sp) st = GD_ERR_NOMEM;
-    }
-    for (size_t j = 0; st == GD_OK && nz && j < r.nst; j++)
-      if (isfinite(zl[j])) sp[j].stride_length = zl[j], sp[j].velocity = zv[j];
+    st = gd_zupt_gait(sp, &nz, &r, &rec, NULL);
     if (st == GD_OK && nz && !r.w[0][GD_SHANK] && !r.w[1][GD_SHANK])
       sl_note = "foot IMUs: zero-velocity updates (no thigh or shank)";
     if (st != GD_OK && st != GD_ERR_NOMEM)
       gdi_errf(err, err_sz, st, "%s: foot stride length failed: %s", path, gd_status_str(st));
-    gdi_free(zl), gdi_free(zv);
   }
 
   /* the results directory */

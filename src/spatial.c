@@ -377,12 +377,7 @@ gdStatus gd_spatial_compute(gdSpatial* res, const gdStride* st, size_t nst,
     gdSpatial* r = &res[j];
     const fit* F = &fits[j];
     const leg* X = &L[st[j].side];
-    r->side = st[j].side;
-    r->stride_time = st[j].next_hs_time - st[j].hs_time;
-    r->stride_length = r->velocity = r->length_chord = r->length_fk = r->length_both = NAN;
-    r->hip_stance = r->thigh_rot_stance = r->thigh_rot_swing = NAN;
-    r->shank_rot_stance = r->shank_rot_swing = r->thigh_range = r->shank_range = NAN;
-    r->thigh_drift = r->shank_drift = r->thigh_hs = r->shank_hs = NAN;
+    gd_spatial_init(r, &st[j], 1);
     r->method = s->method == GD_STRIDE_AUTO ? GD_STRIDE_FK : s->method;
     if (!F->ok) continue;
     r->thigh_rot_stance = F->rot_t_st;
@@ -457,6 +452,19 @@ gdStatus gd_spatial_compute(gdSpatial* res, const gdStride* st, size_t nst,
   gdi_free(fits);
   gdi_free(ord);
   return rc;
+}
+
+void gd_spatial_init(gdSpatial* res, const gdStride* st, size_t nst) {
+  for (size_t j = 0; res && st && j < nst; j++) {
+    gdSpatial* r = &res[j];
+    r->side = st[j].side;
+    r->stride_time = st[j].next_hs_time - st[j].hs_time;
+    r->method = GD_STRIDE_AUTO;
+    r->stride_length = r->velocity = r->length_chord = r->length_fk = r->length_both = NAN;
+    r->hip_stance = r->thigh_rot_stance = r->thigh_rot_swing = NAN;
+    r->shank_rot_stance = r->shank_rot_swing = r->thigh_range = r->shank_range = NAN;
+    r->thigh_drift = r->shank_drift = r->thigh_hs = r->shank_hs = NAN;
+  }
 }
 
 gdStatus gd_spatial_strides(gdSpatial* res, const gdStride* st, size_t nst,

@@ -200,16 +200,17 @@ gdStatus gd_zupt_strides(gdZuptStride* res, const gdStride* st, size_t nst, cons
   return GD_OK;
 }
 
-gdStatus gd_zupt_gait(double* length, double* velocity, size_t* count, const gdGaitResult* r,
-                      const gdGaitInput* in, const double* const acc[2], const int acc_naxes[2],
-                      const gdZuptSettings* s) {
+gdStatus gd_zupt_gait(gdSpatial* res, size_t* count, const gdGaitResult* r,
+                      const gdGaitRecording* rec, const gdZuptSettings* s) {
   if (count) *count = 0;
-  if (!length || !velocity || !r || !in || !acc || !acc_naxes) return GD_ERR_ARG;
+  if (!res || !r || !rec) return GD_ERR_ARG;
+  const gdGaitInput* in = &rec->in;
   gdStatus st = GD_OK;
   size_t measured = 0, n = r->n;
   for (int side = 0; side < 2 && st == GD_OK; side++) {
-    if (r->event_segment[side] != GD_FOOT || r->w[side][GD_SHANK] ||
-        in->naxes[side][GD_FOOT] != 3 || !acc[side] || acc_naxes[side] != 3)
+    const double* acc = rec->acc[side][GD_FOOT];
+    if (r->event_segment[side] != GD_FOOT || r->w[side][GD_SHANK] || in->naxes[side][GD_FOOT] != 3 ||
+        !acc || rec->acc_naxes[side][GD_FOOT] != 3)
       continue;
     gdStride* fs = gdi_malloc((r->nst + 1) * sizeof *fs);
     size_t* at = gdi_malloc((r->nst + 1) * sizeof *at);
@@ -221,10 +222,10 @@ gdStatus gd_zupt_gait(double* length, double* velocity, size_t* count, const gdG
       if (r->st[j].side == side) fs[m] = r->st[j], at[m++] = j;
     for (size_t i = 0; st == GD_OK && i < 3 * n; i++)
       g[i] = in->gyro[side][GD_FOOT][i] - r->sensor[side][GD_FOOT].bias[i % 3];
-    if (st == GD_OK) st = gd_zupt_strides(zr, fs, m, g, acc[side], n, r->t0, r->rate_hz, s);
+    if (st == GD_OK) st = gd_zupt_strides(zr, fs, m, g, acc, n, r->t0, r->rate_hz, s);
     for (size_t q = 0; st == GD_OK && q < m; q++) {
-      length[at[q]] = zr[q].length;
-      velocity[at[q]] = zr[q].length / (fs[q].next_hs_time - fs[q].hs_time);
+      res[at[q]].stride_length = zr[q].length;
+      res[at[q]].velocity = zr[q].length / (fs[q].next_hs_time - fs[q].hs_time);
       measured += isfinite(zr[q].length);
     }
     gdi_free(fs), gdi_free(at), gdi_free(zr), gdi_free(g);

@@ -150,6 +150,11 @@ typedef struct gdSpatialInput {
 GD_API gdStatus gd_spatial_compute(gdSpatial* res, const gdStride* st, size_t nst,
                                    const gdSpatialInput* in, const gdSpatialSettings* s);
 
+/* res[j] for each stride st[j]: its side and stride time, every other value
+ * NaN ("not computed"), method GD_STRIDE_AUTO. What gd_spatial_compute starts
+ * each stride from; for callers filling results from elsewhere (zupt.h). */
+GD_API void gd_spatial_init(gdSpatial* res, const gdStride* st, size_t nst);
+
 /* One-leg convenience wrapper of gd_spatial_compute: rates of the leg of the
  * strides (their side field is ignored), method AUTO falls back to FK. */
 GD_API gdStatus gd_spatial_strides(gdSpatial* res, const gdStride* st, size_t nst,

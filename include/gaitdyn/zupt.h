@@ -22,6 +22,7 @@
 
 #include "events.h"
 #include "gait.h"
+#include "spatial.h"
 #include "types.h"
 
 #ifdef __cplusplus
@@ -61,17 +62,19 @@ GD_API gdStatus gd_zupt_strides(gdZuptStride* res, const gdStride* st, size_t ns
                                 const double* gyr, const double* acc, size_t n, double t0,
                                 double rate_hz, const gdZuptSettings* s);
 
-/* The stride lengths of the foot-only legs of a pipeline result: legs whose
- * events come from a 3-axis foot gyroscope, with a 3-axis foot accelerometer
- * acc[side] (n×3, the gyroscope's frame; nullable) and no shank. For each
- * stride r->st[j] of such a leg, length[j] (m) and velocity[j] (length /
- * stride time, m/s) are written (NaN where the integration has no next
- * stance); other strides are left untouched. The gyroscope's bias found by
- * the pipeline (r->sensor) is removed first. *count (nullable) gets the
- * number of strides measured. GD_ERR_ARG, GD_ERR_NONFINITE, GD_ERR_NOMEM. */
-GD_API gdStatus gd_zupt_gait(double* length, double* velocity, size_t* count, const gdGaitResult* r,
-                             const gdGaitInput* in, const double* const acc[2],
-                             const int acc_naxes[2], const gdZuptSettings* s);
+/* The stride lengths of the foot-only legs of a recording's pipeline result
+ * r (gd_gait_analyze on rec->in): legs whose events come from a 3-axis foot
+ * gyroscope, with a 3-axis foot accelerometer (rec->acc, the gyroscope's
+ * frame) and no shank. For each stride r->st[j] of such a leg,
+ * res[j].stride_length (m) and res[j].velocity (length / stride time, m/s)
+ * are written (NaN where the integration has no next stance); everything
+ * else in res[r->nst] is left as it is (start it with gd_spatial_init, or
+ * pass gd_spatial_compute's results for the other legs). The gyroscope's
+ * bias found by the pipeline (r->sensor) is removed first. *count (nullable)
+ * gets the number of strides measured. GD_ERR_ARG, GD_ERR_NONFINITE,
+ * GD_ERR_NOMEM. */
+GD_API gdStatus gd_zupt_gait(gdSpatial* res, size_t* count, const gdGaitResult* r,
+                             const gdGaitRecording* rec, const gdZuptSettings* s);
 
 #ifdef __cplusplus
 }
