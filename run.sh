@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Set up (Debian packages), build, and run the gaitdyn main job:
 #   ./run.sh                 the built-in synthetic walking trial
 #   ./run.sh INPUT... [-o DIR]  your own files (C3D, .mot/.sto/.trc, CSV)

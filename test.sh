@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Set up (Debian packages), build and run every gaitdyn test:
 #   1. a warning-free (-Werror) optimised build and the whole ctest suite
 #      (unit, real-data, CLI golden, install tests);

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Benchmarks: programs that print figures (not timed tests). `make bench`
 # (or `cmake --build build --target bench`) builds and runs them all.
 add_custom_target(bench)
@@ -26,7 +27,7 @@ gd_add_bench(bench_strength)
 gd_add_bench(bench_control)
 # the same controller benchmark in single precision (GD_USE_SINGLE): the
 # controller sources compiled into the executable, nothing else of the library
-add_executable(bench_control_float bench_control.c ../src/controller.c ../src/pdtrack.c ../src/status.c)
+add_executable(bench_control_float bench_control.c ../src/core/controller.c ../src/core/pdtrack.c ../src/core/status.c)
 target_include_directories(bench_control_float PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(bench_control_float PRIVATE GD_USE_SINGLE)
 target_compile_options(bench_control_float PRIVATE -O2)

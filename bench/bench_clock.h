@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn benchmarks: CPU-time clocks and a best-of-N timer. CPU time, not
  * wall time, so that a loaded or shared machine changes the figures less
  * (the benchmarks print wall time too where it matters). Needs

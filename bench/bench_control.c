@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* bench_control: cost of the controller step and of a closed-loop swing.
  *
  * Prints, per controller type: ns per gd_ctrl_step (thread CPU time, mean over
@@ -20,11 +21,11 @@
 #include <time.h>
 
 #include "bench_clock.h"
-#include "gaitdyn/control.h"
+#include "gaitdyn/core/control.h"
 #ifndef GD_USE_SINGLE
-#include "gaitdyn/dynamics.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/swing.h"
+#include "gaitdyn/core/dynamics.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/trial/swing.h"
 #endif
 
 #define NIN 4096 /* input ring */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Benchmark of reading a gyroscope CSV: 1 h at 100 Hz, 4 sensors × 3 axes
  * (time_s with 5 decimals, rates in deg/s with 4, as instruments and
  * tests/cli/gyro_gen.awk write them; ~40 MB), written to a temporary file.
@@ -15,8 +16,8 @@
 #include <time.h>
 
 #include "bench_clock.h"
-#include "gaitdyn/gait.h"
-#include "gaitdyn/io.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/io/io.h"
 #include "io/io_internal.h"
 
 #ifndef M_PI

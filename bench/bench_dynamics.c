@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Benchmark of the dynamics core beside MuJoCo on the same two-link leg in
  * the same run (figures only, no assertions): per-sample inverse dynamics,
  * batch inverse dynamics over 4 M samples (structure of arrays), one RK4
@@ -9,7 +10,7 @@
 
 #include "bench_clock.h"
 #include "../tests/dyn_models.h"
-#include "gaitdyn/dynamics.h"
+#include "gaitdyn/core/dynamics.h"
 #ifdef GD_HAVE_MUJOCO
 #include "../tests/dyn_mujoco.h"
 #endif

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Benchmark of the gyroscope gait path: 24 h of 100 Hz data, 4 sensors × 3
  * axes (both thighs and shanks, arbitrarily mounted, 10-min walking bouts
  * with 2-min standing between them, noise and bias), through the offline
@@ -15,9 +16,9 @@
 #include <time.h>
 
 #include "bench_clock.h"
-#include "gaitdyn/events.h"
-#include "gaitdyn/gait.h"
-#include "gaitdyn/virtual_imu.h"
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/virtual_imu.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Benchmark of stride length from gyroscopes (gd_spatial_compute): 24 h of
  * 100 Hz sagittal thigh and shank rates of both legs (the synthetic walker's
  * stride, T = 1 s, tiled), all strides of both legs, default method (BOTH).
@@ -13,8 +14,8 @@
 #include <time.h>
 
 #include "bench_clock.h"
-#include "gaitdyn/spatial.h"
-#include "gaitdyn/synth.h"
+#include "gaitdyn/gyro/spatial.h"
+#include "gaitdyn/gyro/synth.h"
 
 #define HOURS 24.0
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Benchmark of the strength model (figures only, no assertions): one
  * gd_mvt_capacity() evaluation (Anderson 2007 T_max in the direction of a
  * torque: cosine, velocity fraction, two exponentials, flags) beside one
@@ -10,10 +11,10 @@
 #include <time.h>
 
 #include "bench_clock.h"
-#include "gaitdyn/capacity.h"
-#include "gaitdyn/dynamics.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/mvt.h"
+#include "gaitdyn/trial/capacity.h"
+#include "gaitdyn/core/dynamics.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/core/mvt.h"
 
 #define N 4096
 

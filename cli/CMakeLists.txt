@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The gaitdyn CLI: a thin client of the library (public headers only).
 add_executable(gaitdyn
   main.c
@@ -17,7 +18,7 @@ add_executable(gaitdyn
   cmd_model.c
   progress.c
 )
-target_link_libraries(gaitdyn PRIVATE gaitdyn_static)
+target_link_libraries(gaitdyn PRIVATE gaitdyn_report_static)
 gd_target_flags(gaitdyn)
 install(TARGETS gaitdyn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/docs/man/gaitdyn.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

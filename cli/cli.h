@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn CLI: shared declarations of the subcommands and their helpers.
  * The CLI is a thin client: it includes only the public headers. */
 #ifndef GAITDYN_CLI_H

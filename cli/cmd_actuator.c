@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn actuator: torque, power and energy demand of a powered knee (or
  * hip) per stride, across walking speeds, from recorded trials or the
  * synthetic walker, checked against a motor + gearbox (paper section VII). */
@@ -7,9 +8,9 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/actuator.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/model.h"
+#include "gaitdyn/trial/actuator.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/model.h"
 #include "model_args.h"
 #include "strength_input.h"
 

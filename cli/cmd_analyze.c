@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn analyze: the main job. Everything the input supports in one run,
  * results as CSV and JSON in a directory, plus the HTML report. With no
  * input it runs on the built-in synthetic walking trial. */
@@ -8,9 +9,9 @@
 #include <unistd.h>
 
 #include "cli.h"
-#include "gaitdyn/actuator.h"
-#include "gaitdyn/analyze.h"
-#include "gaitdyn/report.h"
+#include "gaitdyn/trial/actuator.h"
+#include "gaitdyn/app/analyze.h"
+#include "gaitdyn/app/report.h"
 #include "model_args.h"
 #include "progress.h"
 

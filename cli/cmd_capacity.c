@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn capacity: maximum voluntary joint torque (Anderson et al. 2007) and
  * the percent of it that walking needs, per sample, per stride and over the
  * 101-point gait cycle. Two forms:
@@ -10,10 +11,10 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/capacity.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/mvt.h"
+#include "gaitdyn/trial/capacity.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/core/mvt.h"
 #include "model_args.h"
 #include "strength_input.h"
 

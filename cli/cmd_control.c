@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn control: run a controller (include/gaitdyn/control.h) over
  * recorded sensor data at the controller's own rate, writing its commands. */
 #include <math.h>
@@ -6,10 +7,10 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/control.h"
-#include "gaitdyn/filter.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/model.h"
+#include "gaitdyn/core/control.h"
+#include "gaitdyn/core/filter.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/model.h"
 #include "model_args.h"
 
 #define CMD "gaitdyn control"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn convert: table files from one format to another (CSV, OpenSim
  * .mot/.sto, .trc), checking the time base and the values on the way. The
  * output is written atomically: on any error no output file is left. */
@@ -7,8 +8,8 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/c3d.h"
-#include "gaitdyn/io.h"
+#include "gaitdyn/io/c3d.h"
+#include "gaitdyn/io/io.h"
 
 static void help(FILE* f) {
   fputs("usage: gaitdyn convert IN -o OUT [options]\n"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn gyro: gait events, temporal and spatial parameters from thigh and
  * shank gyroscopes (CSV or OpenSim .sto in; strides, events and a summary out). A thin
  * client of gait.h (reading the recording, pipeline), spatial.h (stride
@@ -10,13 +11,13 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/events.h"
-#include "gaitdyn/gait.h"
-#include "gaitdyn/imu.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/spatial.h"
-#include "gaitdyn/temporal.h"
-#include "gaitdyn/zupt.h"
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/imu.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/gyro/spatial.h"
+#include "gaitdyn/gyro/temporal.h"
+#include "gaitdyn/gyro/zupt.h"
 #include "progress.h"
 
 #ifndef M_PI

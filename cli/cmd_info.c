@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn info: summary of a motion-capture or table file.
  *
  * C3D: processor, data type, points, rates, frames, analog channels, events,
@@ -10,9 +11,9 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/c3d.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/markers.h"
+#include "gaitdyn/io/c3d.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/trial/markers.h"
 
 static void usage(FILE* f) {
   fprintf(f,

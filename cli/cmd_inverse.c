@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn inverse: hip and knee torque of a whole trial from thigh/shank or
  * hip/knee angles (CSV with unit-carrying column names, or an OpenSim
  * .mot/.sto inverse-kinematics file), through the library's trial pipeline
@@ -9,10 +10,10 @@
 
 #include "cli.h"
 #include "gaitdyn/gaitdyn.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/kinematics.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/trial.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/kinematics.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/trial/trial.h"
 #include "model_args.h"
 
 #define CMD "gaitdyn inverse"

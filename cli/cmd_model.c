@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn model: show the leg model that the [model] options build (segment
  * parameters, damper, derived constants of D, C, G) and optionally write it
  * as a JSON model file to start from. */
@@ -6,7 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/model.h"
+#include "gaitdyn/core/model.h"
 #include "model_args.h"
 
 #define CMD "gaitdyn model"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn report: a self-contained HTML page (and figure files) from the
  * results directory of `gaitdyn analyze`. */
 #include <stdio.h>
@@ -5,7 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/report.h"
+#include "gaitdyn/app/report.h"
 
 static void help(FILE* f) {
   fputs("usage: gaitdyn report RESULTS_DIR [-o report.html] [--figures png|svg|pdf] [--title TEXT]\n"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn simulate: forward simulation of the two-link leg (swing) from an
  * initial state under a hip torque (none, constant or from a CSV file), a
  * constant knee torque and the knee damper, with GSL's adaptive integrator;
@@ -8,10 +9,10 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/damper.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/simulate.h"
+#include "gaitdyn/core/damper.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/trial/simulate.h"
 #include "model_args.h"
 
 #define CMD "gaitdyn simulate"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn swing: closed-loop swing simulation, toe-off to heel strike, with
  * the figures a knee engineer tunes by (include/gaitdyn/swing.h). */
 #include <math.h>
@@ -6,10 +7,10 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/control.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/swing.h"
+#include "gaitdyn/core/control.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/trial/swing.h"
 #include "model_args.h"
 
 #define CMD "gaitdyn swing"

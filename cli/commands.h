@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The gaitdyn subcommands: one X-macro line each, in the order --help lists
  * them. GD_CMD(name, summary): cli/cmd_<name>.c defines
  * int gd_cmd_<name>(int argc, char** argv), argv[0] being the command name. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: command-line entry point. Dispatches to cli/cmd_<name>.c.
  * With no arguments it runs the main job (`analyze`) on the built-in
  * synthetic walking trial. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn CLI: parsing of the shared [model] options, see model_args.h. */
 #include "model_args.h"
 
@@ -7,7 +8,7 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/anthro.h"
+#include "gaitdyn/core/anthro.h"
 
 const char gd_cli_model_help[] =
     "model (default: Winter 2009, 75 kg, 1.75 m, male):\n"

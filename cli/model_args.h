@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn CLI: the shared [model] options of every command that needs a leg
  * model.
  *
@@ -17,7 +18,7 @@
 
 #include <stddef.h>
 
-#include "gaitdyn/model.h"
+#include "gaitdyn/core/model.h"
 
 /* Help text of the options above, to print inside a command's --help. */
 extern const char gd_cli_model_help[];

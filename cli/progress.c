@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn CLI: the progress bar of long commands. */
 #define _POSIX_C_SOURCE 200809L
 #include "progress.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn CLI: the progress bar of long commands (stderr, terminals only). */
 #ifndef GAITDYN_CLI_PROGRESS_H
 #define GAITDYN_CLI_PROGRESS_H

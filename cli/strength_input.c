@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn CLI: joint series for `capacity` and `actuator` (strength_input.h). */
 #include "strength_input.h"
 
@@ -7,13 +8,13 @@
 #include <string.h>
 
 #include "cli.h"
-#include "gaitdyn/capacity.h"
-#include "gaitdyn/events.h"
-#include "gaitdyn/filter.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/mvt.h"
-#include "gaitdyn/synth.h"
-#include "gaitdyn/trial.h"
+#include "gaitdyn/trial/capacity.h"
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/core/filter.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/mvt.h"
+#include "gaitdyn/gyro/synth.h"
+#include "gaitdyn/trial/trial.h"
 #include "model_args.h"
 
 const char gd_cli_joints_help[] =

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn CLI: hip and knee angle, velocity and torque series for the
  * `capacity` and `actuator` commands, from a table (inverse-dynamics output,
  * moments per kg, or angles to run inverse dynamics on) or from the synthetic
@@ -8,7 +9,7 @@
 
 #include <stddef.h>
 
-#include "gaitdyn/model.h"
+#include "gaitdyn/core/model.h"
 
 /* Joint series, index 0 = hip, 1 = knee; Anderson/gaitdyn senses: angles
  * hip flexion and knee flexion (rad), velocities flexion + (rad/s), torques

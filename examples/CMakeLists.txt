@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Examples: small complete programs against the public API.
 
 # the per-sample dynamics core: a damped passive swing with RK4
@@ -10,7 +11,7 @@ gd_target_flags(simulate_swing)
 add_executable(embedded_ctrl embedded_ctrl.c)
 target_link_libraries(embedded_ctrl PRIVATE gaitdyn_static)
 gd_target_flags(embedded_ctrl)
-add_executable(embedded_ctrl_float embedded_ctrl.c ../src/controller.c ../src/pdtrack.c ../src/status.c)
+add_executable(embedded_ctrl_float embedded_ctrl.c ../src/core/controller.c ../src/core/pdtrack.c ../src/core/status.c)
 target_include_directories(embedded_ctrl_float PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(embedded_ctrl_float PRIVATE GD_USE_SINGLE)
 target_link_libraries(embedded_ctrl_float PRIVATE ${M_LIBRARY})

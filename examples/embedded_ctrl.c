@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* embedded_ctrl: the knee controller as firmware would run it.
  *
  * Everything lives in static memory: the settings are `const` (they can sit
@@ -16,7 +17,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "gaitdyn/control.h"
+#include "gaitdyn/core/control.h"
 
 /* the settings, fixed at build time: the paper's swing controller at 1 kHz
  * for a 0.45 m thigh and 0.43 m shank, torque limited to 40 N·m */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* inverse_trial: the smallest complete whole-trial inverse dynamics program.
  *
  * Builds a model from body mass and height (Winter 2009) or from a JSON model

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Smallest complete use of the real-time dynamics core: the paper's leg
  * released with the hip flexed 30° and the knee bent 20°, braked by the
  * default orifice damper at 40 % valve opening, stepped with the fixed-step

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Example: stride length from thigh and shank gyroscopes.
  *
  * A synthetic walking trial at 1.2 m/s (the project's kinematic walker,
@@ -13,8 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gaitdyn/spatial.h"
-#include "gaitdyn/synth.h"
+#include "gaitdyn/gyro/spatial.h"
+#include "gaitdyn/gyro/synth.h"
 
 int main(int argc, char** argv) {
   /* the walker, with a noisy, biased, drifting gyroscope on each segment */

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzzing (issue 7): one libFuzzer target per parser. The same sources build
 # replay tests (tests/data/fuzz/<target>/: crashers found and fixed, kept as
 # regression inputs) that run in ctest with any compiler.
@@ -21,7 +22,9 @@ if(GD_BUILD_FUZZ)
   endif()
   # the library gets coverage instrumentation plus ASan/UBSan; targets link libFuzzer
   set(GD_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
-  target_compile_options(gaitdyn_objs PRIVATE -fsanitize=fuzzer-no-link ${GD_FUZZ_SAN})
+  foreach(l core gyro trial io app)
+    target_compile_options(gdo_${l} PRIVATE -fsanitize=fuzzer-no-link ${GD_FUZZ_SAN})
+  endforeach()
   foreach(t ${GD_FUZZ_TARGETS})
     add_executable(${t} ${t}.c)
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})

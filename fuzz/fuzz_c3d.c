@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the C3D reader (gd_c3d_open_memory) and everything that
  * reads a parsed file: parameters, labels, points, analog, events, force
  * plates and the points table. */
 #include <string.h>
 
 #include "fuzz_common.h"
-#include "gaitdyn/c3d.h"
+#include "gaitdyn/io/c3d.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   gdC3d* c = NULL;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn fuzzing: helpers shared by the libFuzzer targets (fuzz/fuzz_*.c).
  * A failed property aborts, which libFuzzer (and the replay test) report. */
 #ifndef GAITDYN_FUZZ_COMMON_H
@@ -9,7 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "gaitdyn/io.h"
+#include "gaitdyn/io/io.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the CSV reader (gd_csv_read_mem). The first byte picks
  * the options; a table read is written back and must read back the same. */
 #include <string.h>

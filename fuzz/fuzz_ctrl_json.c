@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: controller settings from JSON (gd_ctrl_parse_json). A
  * failure leaves the settings unchanged and explains itself; a success
  * passes the controller's own check. */
 #include <string.h>
 
 #include "fuzz_common.h"
-#include "gaitdyn/control.h"
+#include "gaitdyn/core/control.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   /* the parser takes NUL-terminated text */

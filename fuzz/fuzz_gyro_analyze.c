@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the whole gyroscope analysis of one recording made in
  * memory from the input bytes — gd_gait_analyze (axes, bias, events,
  * strides, bouts, turns, temporal parameters), gd_spatial_compute where a leg
@@ -35,11 +36,11 @@
 #include <string.h>
 
 #include "fuzz_common.h"
-#include "gaitdyn/events.h"
-#include "gaitdyn/gait.h"
-#include "gaitdyn/spatial.h"
-#include "gaitdyn/zupt.h"
-#include "gaitdyn/synth.h"
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/spatial.h"
+#include "gaitdyn/gyro/zupt.h"
+#include "gaitdyn/gyro/synth.h"
 
 #define GD_FUZZ_MAX_N 20000
 #define GD_FUZZ_FULL_SCALE (1000.0 * 3.14159265358979323846 / 180.0) /* rad/s of int16 32767 */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn fuzzing: what the two gyroscope-recording targets share
  * (fuzz_gyro_csv.c, fuzz_gyro_sto.c). The readers take a path, so each input
  * is written to a file in a private temporary directory first.
@@ -18,7 +19,7 @@
 #include <unistd.h>
 
 #include "fuzz_common.h"
-#include "gaitdyn/gait.h"
+#include "gaitdyn/gyro/gait.h"
 
 static char gd_fuzz_dir[1024];
 static char gd_fuzz_last[2048];

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the gyroscope CSV reader (gd_gait_read_csv). The first
  * byte picks the read options (fuzz_gyro_common.h). A failure names the
  * file and leaves the recording empty; a recording keeps its invariants,

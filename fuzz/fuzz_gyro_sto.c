@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the OpenSim/OpenSense .sto gyroscope reader
  * (gd_gait_read_sto): DataType=Vec3 IMU angular velocities ("x,y,z" cells)
  * and scalar columns. The first byte picks the read options and the file name

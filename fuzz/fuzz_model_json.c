@@ -1,9 +1,10 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the JSON model loader (gd_model_parse_json). A model
  * read is written with gd_model_to_json and must read back the same. */
 #include <string.h>
 
 #include "fuzz_common.h"
-#include "gaitdyn/model.h"
+#include "gaitdyn/core/model.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   gdModel m, n;

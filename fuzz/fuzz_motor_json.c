@@ -1,9 +1,10 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: motor parameters from JSON (gd_motor_json_parse). A
  * failure explains itself; a success passes the motor check. */
 #include <string.h>
 
 #include "fuzz_common.h"
-#include "gaitdyn/actuator.h"
+#include "gaitdyn/trial/actuator.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   gdMotor m;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the OpenSim .mot/.sto reader. A table read is written
  * as version 1 and must read back with the same values. */
 #define _POSIX_C_SOURCE 200809L

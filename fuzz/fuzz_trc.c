@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* libFuzzer target: the .trc reader. A table read is written back (when the
  * writer accepts it) and must read back with the same values. */
 #define _POSIX_C_SOURCE 200809L

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Replay driver: runs a fuzz target (linked beside it) over every file of
  * the directories given on the command line, without libFuzzer, so the
  * regression inputs in tests/data/fuzz/<target>/ run in ctest with any

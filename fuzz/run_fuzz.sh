@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # run_fuzz.sh BIN_DIR SHARED_DATA_DIR REGRESSION_DIR TARGET...
 # Runs each libFuzzer target for FUZZ_SECONDS (default 60) seconds with the
 # corpus kept in BIN_DIR/fuzz-work/<target>-corpus. Seeds are made at run time

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Instructions per controller step, exact and repeatable (valgrind callgrind):
 #   scripts/callgrind_control.sh [BENCH_BINARY] [STEPS]
 # Runs bench_control in its "--steps N TYPE" mode under callgrind for each

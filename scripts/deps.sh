@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install the Debian bookworm packages gaitdyn needs to build, test and plot.
 # As root it runs apt-get; otherwise it prints the command to run.
 set -eu

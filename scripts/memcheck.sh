@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Run every golden CLI test with the gaitdyn binary under valgrind memcheck:
 # any invalid access, use of uninitialised memory or leak fails the test.
 # Leaks inside fontconfig/pango/cairo (PLplot's cairo driver) are suppressed by

@@ -1,110 +1,86 @@
-# Layer 1, core: libm only, no heap in anything per-sample. Builds on its own.
-set(GD_CORE_SOURCES
-  controller.c
-  pdtrack.c
-  mvt.c
-  data.c
-  lagrange.c
-  damper.c
-  forward.c
-  inverse.c
-  inverse_batch.c
-  integrate.c
-  status.c
-  filter.c
-  model.c
-  anthro.c
-  kinematics.c
-  events_stream.c
-)
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The library, one folder per layer; each layer sees only the layers below it
+# (tests/layers.sh checks the includes and the symbols):
+#   core   model, dynamics, controllers, causal filters, streaming detector,
+#          strength model. libm only, no heap per sample, builds for a
+#          microcontroller: libgaitdyn-core, gaitdyn::core.
+#   gyro   gyroscope gait analysis: axes, events, temporal/spatial, ZUPT.
+#   trial  whole trials: inverse dynamics, markers -> angles, simulation,
+#          capacity, actuator demand.
+#   io     file formats (CSV, .mot/.sto, .trc, C3D), recording readers, JSON.
+#   app    the main job: analyze, report, plot (PLplot, HTML, directories):
+#          libgaitdyn-report, gaitdyn::report, linked by the CLI.
+# core..io make libgaitdyn (gaitdyn::gaitdyn shared, gaitdyn::static).
 
-# Layers 2-4, analysis, io and report: may allocate through gdi_malloc.
-set(GD_LIB_SOURCES
-  constrain.c
-  io/controller_json.c
-  swing.c
-  simulate.c
-  imu.c
-  gait.c
-  gait_read.c
-  events.c
-  temporal.c
-  virtual_imu.c
-  io/lines.c
-  io/unit.c
-  io/table.c
-  io/atomic.c
-  io/csv.c
-  io/opensim.c
-  io/trc.c
-  io/io.c
-  capacity.c
-  actuator.c
-  io/motor_json.c
-  io/actuator_json.c
-  alloc.c
-  io/c3d.c
-  markers.c
-  filter_zerolag.c
-  plot.c
-  report.c
-  analyze.c
-  io/model_json.c
-  trial.c
-  synth.c
-  spatial.c
-  anchor_acc.c
-  zupt.c
-)
+# gd_layer(name SOURCES ... [DEPS lower layers and packages]): the layer's
+# objects, compiled once and shared by its static archive and the libraries
+function(gd_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(gdo_${name} OBJECT ${L_SOURCES})
+  target_include_directories(gdo_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(gdo_${name} PRIVATE ${L_DEPS})
+  set_target_properties(gdo_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+  gd_target_flags(gdo_${name})
+endfunction()
 
-# the batch inverse-dynamics kernel alone gets fast-math, for glibc's vector sin/cos
-set_source_files_properties(inverse_batch.c PROPERTIES COMPILE_OPTIONS "-O3;-ffast-math;-fopenmp-simd")
+add_subdirectory(core)
+add_subdirectory(gyro)
+add_subdirectory(trial)
+add_subdirectory(io)
+add_subdirectory(app)
 
-add_library(gaitdyn_core STATIC ${GD_CORE_SOURCES})
+# gaitdyn::core: the core alone, static, libm only (firmware links this)
+add_library(gaitdyn_core STATIC $<TARGET_OBJECTS:gdo_core>)
 target_include_directories(gaitdyn_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(gaitdyn_core PUBLIC ${M_LIBRARY})
-set_target_properties(gaitdyn_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-gd_target_flags(gaitdyn_core)
+set_target_properties(gaitdyn_core PROPERTIES OUTPUT_NAME gaitdyn-core EXPORT_NAME core)
+add_library(gaitdyn::core ALIAS gaitdyn_core)
 
-# the full library: object files shared by the static and the shared build
-add_library(gaitdyn_objs OBJECT ${GD_CORE_SOURCES} ${GD_LIB_SOURCES})
-target_include_directories(gaitdyn_objs PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CSV_INCLUDE_DIR})
-target_link_libraries(gaitdyn_objs PRIVATE PkgConfig::GSL PkgConfig::CJSON PkgConfig::PLPLOT)
-set_target_properties(gaitdyn_objs PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
-gd_target_flags(gaitdyn_objs)
-
+# libgaitdyn: core, gyro, trial and io, static and shared
+set(GD_LIB_OBJECTS $<TARGET_OBJECTS:gdo_core> $<TARGET_OBJECTS:gdo_gyro>
+    $<TARGET_OBJECTS:gdo_trial> $<TARGET_OBJECTS:gdo_io>)
 # third-party libraries: imported targets inside the build, plain names for
 # consumers of the installed static library (the headers expose none of them)
-set(GD_DEP_NAMES gsl gslcblas cjson csv plplot m)
-set(GD_LIB_DEPS PkgConfig::GSL PkgConfig::CJSON PkgConfig::PLPLOT ${CSV_LIBRARY} ${M_LIBRARY})
+set(GD_DEP_NAMES gsl gslcblas cjson csv m)
+set(GD_LIB_DEPS PkgConfig::GSL PkgConfig::CJSON ${CSV_LIBRARY} ${M_LIBRARY})
+add_library(gaitdyn_static STATIC ${GD_LIB_OBJECTS})
+add_library(gaitdyn_shared SHARED ${GD_LIB_OBJECTS})
+target_link_libraries(gaitdyn_static INTERFACE
+  "$<BUILD_INTERFACE:${GD_LIB_DEPS}>" "$<INSTALL_INTERFACE:${GD_DEP_NAMES}>")
+target_link_libraries(gaitdyn_shared PRIVATE ${GD_LIB_DEPS})
+set_target_properties(gaitdyn_static PROPERTIES OUTPUT_NAME gaitdyn EXPORT_NAME static)
+set_target_properties(gaitdyn_shared PROPERTIES OUTPUT_NAME gaitdyn EXPORT_NAME gaitdyn
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-add_library(gaitdyn_static STATIC $<TARGET_OBJECTS:gaitdyn_objs>)
-add_library(gaitdyn_shared SHARED $<TARGET_OBJECTS:gaitdyn_objs>)
-foreach(t gaitdyn_static gaitdyn_shared)
+# libgaitdyn-report: the app layer on top of libgaitdyn
+add_library(gaitdyn_report_static STATIC $<TARGET_OBJECTS:gdo_app>)
+add_library(gaitdyn_report SHARED $<TARGET_OBJECTS:gdo_app>)
+target_link_libraries(gaitdyn_report_static PUBLIC gaitdyn_static INTERFACE
+  "$<BUILD_INTERFACE:PkgConfig::PLPLOT;PkgConfig::CJSON>" "$<INSTALL_INTERFACE:plplot;cjson>")
+target_link_libraries(gaitdyn_report PUBLIC gaitdyn_shared PRIVATE PkgConfig::PLPLOT PkgConfig::CJSON)
+set_target_properties(gaitdyn_report_static PROPERTIES OUTPUT_NAME gaitdyn-report EXPORT_NAME report_static)
+set_target_properties(gaitdyn_report PROPERTIES OUTPUT_NAME gaitdyn-report EXPORT_NAME report
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+foreach(t gaitdyn_static gaitdyn_shared gaitdyn_report_static gaitdyn_report)
   target_include_directories(${t} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  set_target_properties(${t} PROPERTIES OUTPUT_NAME gaitdyn EXPORT_NAME ${t})
   if(GD_SANITIZE)
     target_link_options(${t} INTERFACE ${GD_SANITIZE_FLAGS})
   endif()
 endforeach()
-target_link_libraries(gaitdyn_static INTERFACE
-  "$<BUILD_INTERFACE:${GD_LIB_DEPS}>" "$<INSTALL_INTERFACE:${GD_DEP_NAMES}>")
-target_link_libraries(gaitdyn_shared PRIVATE ${GD_LIB_DEPS})
-set_target_properties(gaitdyn_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-set_target_properties(gaitdyn_static PROPERTIES EXPORT_NAME static)
-set_target_properties(gaitdyn_shared PROPERTIES EXPORT_NAME gaitdyn)
 add_library(gaitdyn::gaitdyn ALIAS gaitdyn_shared)
 add_library(gaitdyn::static ALIAS gaitdyn_static)
+add_library(gaitdyn::report ALIAS gaitdyn_report)
 
-# installation: headers, both libraries, an exported CMake package, pkg-config
-install(TARGETS gaitdyn_static gaitdyn_shared EXPORT gaitdynTargets
+# installation: headers, the libraries, an exported CMake package, pkg-config
+install(TARGETS gaitdyn_core gaitdyn_static gaitdyn_shared gaitdyn_report_static gaitdyn_report
+  EXPORT gaitdynTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -117,7 +93,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gaitdynConfigVersio
   COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gaitdynConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gaitdynConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gaitdyn)
-# the .pc file finds its prefix relative to itself, so any --prefix works
+# the .pc files find their prefix relative to themselves, so any --prefix works
 file(RELATIVE_PATH GD_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
-configure_file(${PROJECT_SOURCE_DIR}/cmake/gaitdyn.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gaitdyn.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gaitdyn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+foreach(pc gaitdyn gaitdyn-core gaitdyn-report)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/${pc}.pc.in ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Unit tests: one standalone program per source file (test_x.c <-> src/x.c),
 # registered with ctest. A test returning 77 is reported as skipped (used when
 # ../shared/data is absent).
@@ -36,8 +37,8 @@ foreach(n gd_ctrl_init gd_ctrl_step gd_ctrl_check gd_ctrl_start_swing gd_ctrl_le
   string(REPLACE "gd_" "gdf_" f ${n})
   list(APPEND GD_CTRL_FLOAT_DEFS ${n}=${f})
 endforeach()
-gd_add_test(test_controller_float SOURCES ../src/controller.c ../src/pdtrack.c controller_float_ref.c)
-set_source_files_properties(test_controller_float.c ../src/controller.c ../src/pdtrack.c
+gd_add_test(test_controller_float SOURCES ../src/core/controller.c ../src/core/pdtrack.c controller_float_ref.c)
+set_source_files_properties(test_controller_float.c ../src/core/controller.c ../src/core/pdtrack.c
   PROPERTIES COMPILE_DEFINITIONS "${GD_CTRL_FLOAT_DEFS}")
 gd_add_test(test_c3d)
 gd_add_test(test_markers)
@@ -70,10 +71,10 @@ gd_add_test(test_capacity_data)
 gd_add_test(test_actuator)
 gd_add_test(test_actuator_data)
 gd_add_test(test_filter)
-gd_add_test(test_plot)
-gd_add_test(test_report)
-gd_add_test(test_analyze)
-gd_add_test(test_alloc_failure)
+gd_add_test(test_plot LIBS gaitdyn_report_static)
+gd_add_test(test_report LIBS gaitdyn_report_static)
+gd_add_test(test_analyze LIBS gaitdyn_report_static)
+gd_add_test(test_alloc_failure LIBS gaitdyn_report_static)
 
 # the installed package builds a project outside the tree
 add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

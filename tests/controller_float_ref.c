@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* double-precision reference half of tests/test_controller_float.c: runs
  * the library's (double) controller over plain input arrays. Compiled
  * without GD_USE_SINGLE, linked with gaitdyn_static. */
 #include <string.h>
 
 #include "controller_float_ref.h"
-#include "gaitdyn/control.h"
+#include "gaitdyn/core/control.h"
 
 void ctrl_ref_run(int type, int set_b, int n, const double* in, double* knee, double* hip,
                   double* ankle, int* state) {

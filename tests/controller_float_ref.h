@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* shared declaration of the double reference of test_controller_float. */
 #ifndef GD_CONTROLLER_FLOAT_REF_H
 #define GD_CONTROLLER_FLOAT_REF_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Models and random states shared by the dynamics tests (tests only).
  * The derived constants are filled here from the segment values with the
  * formulas of DESIGN.md §2, independently of gd_model_finalize(). */
@@ -8,9 +9,9 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "gaitdyn/damper.h"
-#include "gaitdyn/dynamics.h"
-#include "gaitdyn/model.h"
+#include "gaitdyn/core/damper.h"
+#include "gaitdyn/core/dynamics.h"
+#include "gaitdyn/core/model.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The two-link leg as a MuJoCo model, for the cross-check test and the
  * benchmark (never part of the library).
  *
@@ -17,7 +18,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/model.h"
+#include "gaitdyn/core/model.h"
 
 /* the MJCF of m, loaded through a MuJoCo virtual file (no file on disk);
  * NULL on failure with MuJoCo's message in err */

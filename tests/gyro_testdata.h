@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Test helpers of the gyroscope tests: load the shared marker recordings
  * (GTK treadmill 100 Hz, OpenSim subject01_walk1 60 Hz), segment angles,
  * force-plate truth events, and event matching statistics. Test code only. */
@@ -9,11 +10,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gaitdyn/c3d.h"
-#include "gaitdyn/events.h"
-#include "gaitdyn/filter.h"
-#include "gaitdyn/markers.h"
-#include "gaitdyn/virtual_imu.h"
+#include "gaitdyn/io/c3d.h"
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/core/filter.h"
+#include "gaitdyn/trial/markers.h"
+#include "gaitdyn/gyro/virtual_imu.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

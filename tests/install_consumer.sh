@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install gaitdyn into a temporary prefix, then build and run a project
 # outside the tree against it, through CMake's find_package and pkg-config.
 set -eu

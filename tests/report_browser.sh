@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The report in a real browser: headless Chromium renders report.html of the
 # built-in trial; the page must load without console or resource errors and
 # its screenshot must carry far more content than a blank page of the same

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn test harness: a few macros, no dependency (libsndfile style).
  *
  * Each tests/test_x.c is a standalone program that returns non-zero on

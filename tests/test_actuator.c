@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of actuator demand (src/actuator.c) and its JSON files
  * (src/io/motor_json.c, src/io/actuator_json.c): energy per stride equals
  * the integral of power (closed forms), spring and damper work, RMS and peak
@@ -6,8 +7,8 @@
 
 #include <cJSON.h>
 
-#include "gaitdyn/actuator.h"
-#include "internal.h"
+#include "gaitdyn/trial/actuator.h"
+#include "core/internal.h"
 #include "test.h"
 
 #define PI 3.14159265358979323846

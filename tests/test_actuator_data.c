@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Actuator demand evidence (src/actuator.c): the knee (and hip) of the
  * "paper" preset and of a Winter 2009 anthropometric model (75 kg, 1.75 m)
  * walking at 0.8, 1.2 and 1.6 m/s (the synthetic walker, swing window, the
@@ -9,15 +10,15 @@
  * printed here are the ones reported in docs/strength.md. */
 #include <math.h>
 
-#include "gaitdyn/actuator.h"
-#include "gaitdyn/anthro.h"
-#include "gaitdyn/damper.h"
-#include "gaitdyn/events.h"
-#include "gaitdyn/filter.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/synth.h"
-#include "gaitdyn/trial.h"
+#include "gaitdyn/trial/actuator.h"
+#include "gaitdyn/core/anthro.h"
+#include "gaitdyn/core/damper.h"
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/core/filter.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/gyro/synth.h"
+#include "gaitdyn/trial/trial.h"
 #include "test.h"
 
 static const double speeds[3] = {0.8, 1.2, 1.6};

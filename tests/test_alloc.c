@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The allocation choke point counts allocations and fails on request. */
-#include "internal.h"
+#include "core/internal.h"
 #include "test.h"
 
 int main(void) {

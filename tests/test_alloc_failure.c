@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Allocation failure: every offline entry point is run with its 1st, 2nd,
  * 3rd, ... allocation made to fail, until it succeeds. Each failing run must
  * return an error (never crash) and leave no allocation behind; the final
@@ -6,17 +7,17 @@
 #include <stdio.h>
 #include <sys/stat.h>
 
-#include "gaitdyn/analyze.h"
-#include "gaitdyn/c3d.h"
-#include "gaitdyn/capacity.h"
-#include "gaitdyn/filter.h"
-#include "gaitdyn/gait.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/report.h"
-#include "gaitdyn/synth.h"
-#include "gaitdyn/trial.h"
-#include "internal.h"
+#include "gaitdyn/app/analyze.h"
+#include "gaitdyn/io/c3d.h"
+#include "gaitdyn/trial/capacity.h"
+#include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/app/report.h"
+#include "gaitdyn/gyro/synth.h"
+#include "gaitdyn/trial/trial.h"
+#include "core/internal.h"
 #include "test.h"
 
 /* one entry point: run() does the call (and frees its result on success) */

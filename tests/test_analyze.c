@@ -1,12 +1,13 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests for src/analyze.c: the progress the main job reports. The outputs
  * themselves are checked by the CLI tests (tests/cli/analyze_*.sh). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/analyze.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/synth.h"
+#include "gaitdyn/app/analyze.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/gyro/synth.h"
 #include "test.h"
 
 #ifndef M_PI

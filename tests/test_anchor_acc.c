@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* anchor.h: absolute segment angles from the accelerometer's gravity
  * direction, and the accelerometer columns of the gyroscope CSV reader.
  *
@@ -21,11 +22,11 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/anchor.h"
-#include "gaitdyn/gait.h"
-#include "gaitdyn/imu.h"
-#include "gaitdyn/spatial.h"
-#include "gaitdyn/synth.h"
+#include "gaitdyn/gyro/anchor.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/imu.h"
+#include "gaitdyn/gyro/spatial.h"
+#include "gaitdyn/gyro/synth.h"
 #include "test.h"
 
 #ifndef M_PI

@@ -1,9 +1,10 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of src/anthro.c against the test values of methods.md §4 (75 kg,
  * 1.75 m) and the consistency of the lumped shank + foot. */
 #include <math.h>
 #include <string.h>
 
-#include "gaitdyn/anthro.h"
+#include "gaitdyn/core/anthro.h"
 #include "test.h"
 
 static gdSegment seg(gdAnthroTable t, gdSex sex, gdAnthroSegment s) {

@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 #define _POSIX_C_SOURCE 200809L
 /* tests for src/io/atomic.c: output appears only on commit, is removed on
  * abort, an existing file survives an aborted rewrite, errors name the path. */
 #include <dirent.h>
 
-#include "gaitdyn/io.h"
-#include "internal.h"
+#include "gaitdyn/io/io.h"
+#include "core/internal.h"
 #include "test.h"
 
 #define DIR_ GD_TEST_TMPDIR "/atomic"

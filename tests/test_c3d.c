@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_c3d: the C3D reader on the c3d.org sample files (every file reads;
  * header values as in PROVENANCE.md; the six Eb015 encodings agree; the
  * gait-pig EVENT and ANALYSIS ground truth; TYPE-2 vs TYPE-4 force plates)
@@ -9,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gaitdyn/c3d.h"
-#include "internal.h"
+#include "gaitdyn/io/c3d.h"
+#include "core/internal.h"
 #include "test.h"
 
 #define S "c3d-org-samples/"

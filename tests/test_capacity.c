@@ -1,11 +1,12 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of percent-of-capacity (src/capacity.c): synthetic trials where the
  * answer is known in closed form (percent, time above thresholds, the
  * 101-point curve with its mean and SD, stance/swing split), error handling
  * and allocation failures. The real-data figures are in test_capacity_data.c. */
 #include <math.h>
 
-#include "gaitdyn/capacity.h"
-#include "internal.h"
+#include "gaitdyn/trial/capacity.h"
+#include "core/internal.h"
 #include "test.h"
 
 #define PI 3.14159265358979323846

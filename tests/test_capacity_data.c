@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Percent of strength capacity on real walking (src/capacity.c + src/mvt.c):
  * GTK treadmill subject 7 (refresults.csv: Winter-style 2D inverse dynamics,
  * moments N·m/kg × 67.2 kg, hip/knee flexion +). Events from the force plate
@@ -9,9 +10,9 @@
  * the evidence reported in docs/strength.md. */
 #include <math.h>
 
-#include "gaitdyn/capacity.h"
-#include "gaitdyn/filter.h"
-#include "gaitdyn/io.h"
+#include "gaitdyn/trial/capacity.h"
+#include "gaitdyn/core/filter.h"
+#include "gaitdyn/io/io.h"
 #include "test.h"
 
 #define GTK_MASS 67.2

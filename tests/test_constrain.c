@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of src/constrain.c: the constrained thigh angle and its rates against
  * finite differences, exact recovery with the measured leg line, and the
  * knee-only torque estimate against full inverse dynamics on real walking
@@ -7,11 +8,11 @@
 #include <math.h>
 #include <string.h>
 
-#include "gaitdyn/anthro.h"
-#include "gaitdyn/constrain.h"
-#include "gaitdyn/dynamics.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/kinematics.h"
+#include "gaitdyn/core/anthro.h"
+#include "gaitdyn/trial/constrain.h"
+#include "gaitdyn/core/dynamics.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/kinematics.h"
 #include "test.h"
 
 #define DEG 0.017453292519943295

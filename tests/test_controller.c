@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of src/controller.c and src/pdtrack.c: leg geometry against the
  * segment positions, the state transitions of every controller on synthetic
  * inputs, the torque laws, the limiter, rejection of bad settings and
@@ -5,10 +6,10 @@
 #include <math.h>
 #include <string.h>
 
-#include "gaitdyn/control.h"
-#include "gaitdyn/kinematics.h"
-#include "gaitdyn/model.h"
-#include "control_internal.h"
+#include "gaitdyn/core/control.h"
+#include "gaitdyn/core/kinematics.h"
+#include "gaitdyn/core/model.h"
+#include "core/control_internal.h"
 #include "test.h"
 
 #define DEG 0.017453292519943295

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* single-precision build of the controller (src/controller.c and
  * src/pdtrack.c compiled with -DGD_USE_SINGLE into this executable, with the
  * public names renamed gdf_* so the double library can be linked too)
@@ -15,7 +16,7 @@
 #include <string.h>
 
 #include "controller_float_ref.h"
-#include "gaitdyn/control.h"
+#include "gaitdyn/core/control.h"
 #include "test.h"
 
 #define N 3000 /* 3 s at 1 kHz: three gait cycles */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of src/io/controller_json.c: keys and units into the settings,
  * impedance sets by name and in full, and clear rejection (file and key
  * named) of unknown keys, wrong types, out-of-range values, malformed JSON
@@ -5,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/control.h"
+#include "gaitdyn/core/control.h"
 #include "test.h"
 
 #define DEG 0.017453292519943295

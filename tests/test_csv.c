@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests for src/io/csv.c: reading (metadata, comments, delimiters, quoted
  * names, multi-row headers), strict numbers and every error message, the
  * write->read round trip, the row-by-row reader on a large file, the shared
@@ -8,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gaitdyn/io.h"
-#include "internal.h"
+#include "gaitdyn/io/io.h"
+#include "core/internal.h"
 #include "io/io_internal.h"
 #include "test.h"
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Numerical domains of the per-sample core (issue 7 item 4): the leg at and
  * beyond the ends of its knee range, fully extended and fully folded,
  * near-singular mass matrices, extreme but valid parameters, segments of zero

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of src/events.c (offline detector, strides) and src/events_stream.c
  * (streaming detector): a synthetic shank rate whose extrema (MS peak, HS and
  * TO valleys) are known exactly, with white noise and bias; streaming vs
@@ -7,7 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/events.h"
+#include "gaitdyn/gyro/events.h"
 #include "test.h"
 
 #ifndef M_PI

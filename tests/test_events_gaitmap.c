@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Real sensor noise: the event detector on real FOOT-mounted gyroscopes
  * (gaitmap example, subject 5047, 2×20 m with a turn, 204.8 Hz, deg/s)
  * against motion-capture initial/terminal contact (stride_events_sample.csv,
@@ -14,10 +15,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/events.h"
-#include "gaitdyn/gait.h"
-#include "gaitdyn/imu.h"
-#include "gaitdyn/io.h"
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/imu.h"
+#include "gaitdyn/io/io.h"
 #include "test.h"
 
 #ifndef M_PI

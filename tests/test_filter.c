@@ -1,8 +1,9 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Butterworth design, causal filtering, zero-lag filtering and derivatives:
  * magnitude at known frequencies, zero phase, steady-state starts, exactness
  * of the three-point derivative on quadratics with uneven spacing. */
-#include "gaitdyn/filter.h"
-#include "internal.h"
+#include "gaitdyn/core/filter.h"
+#include "core/internal.h"
 #include "test.h"
 
 #ifndef M_PI

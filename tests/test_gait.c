@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of src/gait.c: the whole gyroscope pipeline on the synthetic walker
  * (synth.h, exact events and stride time) with 3-axis thigh and shank
  * gyroscopes mounted at arbitrary orientations, out-of-plane motion, noise
@@ -6,10 +7,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/gait.h"
-#include "gaitdyn/synth.h"
-#include "gaitdyn/virtual_imu.h"
-#include "internal.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/synth.h"
+#include "gaitdyn/gyro/virtual_imu.h"
+#include "core/internal.h"
 #include "test.h"
 
 #ifndef M_PI

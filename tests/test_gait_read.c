@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gd_gait_read_csv: a gyroscope CSV into a ready gdGaitInput. Units (deg/s
  * and rad/s give the same rad/s), duplicated and unknown columns, NaN gaps
  * (short ones interpolated to the exact linear value, long ones refused with
@@ -9,9 +10,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/gait.h"
-#include "gaitdyn/spatial.h"
-#include "gaitdyn/synth.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/spatial.h"
+#include "gaitdyn/gyro/synth.h"
 #include "test.h"
 
 #ifndef M_PI

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gd_gait_read_sto: OpenSim/OpenSense .sto gyroscope recordings.
  *
  * - The synthetic walker's 3-axis gyroscopes (arbitrary mounts, out-of-plane
@@ -19,9 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gaitdyn/gait.h"
-#include "gaitdyn/spatial.h"
-#include "gaitdyn/synth.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/spatial.h"
+#include "gaitdyn/gyro/synth.h"
 #include "test.h"
 
 #ifndef M_PI

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of src/imu.c: resampling of uneven time stamps, sagittal axis by
  * the band-limited principal direction (arbitrary rotations), its sign,
  * the knee-hinge refinement, bias from still windows and from whole
@@ -6,9 +7,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/imu.h"
-#include "gaitdyn/virtual_imu.h"
-#include "internal.h"
+#include "gaitdyn/gyro/imu.h"
+#include "gaitdyn/gyro/virtual_imu.h"
+#include "core/internal.h"
 #include "test.h"
 
 #ifndef M_PI

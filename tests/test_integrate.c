@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of src/integrate.c: energy conservation of the undamped double
  * pendulum (RK4, 10 s at 1 kHz), the small-angle period of a single pendulum,
  * 4th-order convergence, semi-implicit Euler, failure handling, and that the
@@ -6,8 +7,8 @@
  * and atan2 kernels (src/trig_internal.h) against libm, and the fused RK4
  * step against RK4 composed of gd_forward calls. */
 #include "dyn_models.h"
-#include "dynamics_internal.h"
-#include "internal.h"
+#include "core/dynamics_internal.h"
+#include "core/internal.h"
 #include "test.h"
 
 /* counting shims (GNU ld --wrap, tests/CMakeLists.txt) */

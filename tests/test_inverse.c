@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of src/inverse.c and src/inverse_batch.c: static equilibria, the
  * paper's eq. 1.6 with the eq. 3.6 constants on an analytic trajectory, the
  * damper split of the knee torque, and the batch path against the per-sample

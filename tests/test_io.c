@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests for src/io/io.c: formats from names and extensions, gd_io_read /
  * gd_io_write dispatching to every format (write->read through the
  * dispatcher), C3D markers, unknown types. */
 #include <math.h>
 
-#include "gaitdyn/io.h"
-#include "internal.h"
+#include "gaitdyn/io/io.h"
+#include "core/internal.h"
 #include "test.h"
 
 static void test_formats(void) {

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of src/kinematics.c: analytic poses, analytic rates against finite
  * differences, α and ψ against the ankle position, inverse kinematics round
  * trip, angle conversions, and the OpenSim signs on the subject01 left swing. */
@@ -5,8 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/kinematics.h"
-#include "gaitdyn/model.h"
+#include "gaitdyn/core/kinematics.h"
+#include "gaitdyn/core/model.h"
 #include "test.h"
 
 #define PI 3.14159265358979323846

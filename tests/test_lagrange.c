@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of src/lagrange.c and src/data.c: D, C·θ̇ and G against the
  * Lagrangian built independently from centre-of-mass positions, D symmetric
  * positive definite over the whole domain, hip-acceleration pseudo-forces,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* test_markers: sagittal thigh/shank angles from markers.
  *  - synthetic legs with known θt, θs (z-up lab walking +x, mirrored walking
  *    -x, y-up lab), exact recovery; gaps filled or left NaN;
@@ -10,10 +11,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gaitdyn/c3d.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/markers.h"
-#include "internal.h"
+#include "gaitdyn/io/c3d.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/trial/markers.h"
+#include "core/internal.h"
 #include "test.h"
 
 #ifndef M_PI

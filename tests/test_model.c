@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of src/model.c: validation of every field class, derived constants,
  * the paper preset against eq. 3.6's constants, lumping and prostheses. */
 #include <math.h>
 #include <string.h>
 
-#include "gaitdyn/anthro.h"
-#include "gaitdyn/model.h"
+#include "gaitdyn/core/anthro.h"
+#include "gaitdyn/core/model.h"
 #include "test.h"
 
 /* a valid hand-made model */

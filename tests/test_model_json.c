@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of src/io/model_json.c: write -> read round trip, each bad-value
  * class with a message naming the file and the key, anthropometry and
  * prosthesis sections, allocation failures. */
@@ -5,9 +6,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/anthro.h"
-#include "gaitdyn/model.h"
-#include "internal.h"
+#include "gaitdyn/core/anthro.h"
+#include "gaitdyn/core/model.h"
+#include "core/internal.h"
 #include "test.h"
 
 static const char* tmp_path(const char* name) {

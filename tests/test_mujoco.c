@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Cross-check of the dynamics against an independent engine: MuJoCo 2.2
  * (mj_inverse, mj_forward, mj_energyPos/Vel) on the same two-link leg at many
  * random states and models (mapping in tests/dyn_mujoco.h). */

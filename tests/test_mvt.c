@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of the Anderson 2007 maximum-voluntary-torque model (src/mvt.c):
  * the table's own test values (methods.md §3.2), the algebraic identities of
  * every row (f(C4) = 0.75, f(C5) = 0.5, f(ω_max) = 0, continuity at ω = 0),
  * the documented artefacts and the angle/velocity convention mapping. */
 #include <math.h>
 
-#include "gaitdyn/mvt.h"
+#include "gaitdyn/core/mvt.h"
 #include "test.h"
 
 #define PI 3.14159265358979323846

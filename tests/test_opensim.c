@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests for src/io/opensim.c: .mot/.sto version 1, versions 2-3 and SIMM
  * headers, every error, the version 1 writer (exact header) and the
  * write->read round trip, the shared OpenSim files, allocation failure. */
 #include <math.h>
 
-#include "gaitdyn/io.h"
-#include "internal.h"
+#include "gaitdyn/io/io.h"
+#include "core/internal.h"
 #include "test.h"
 
 static gdTable* rd(const char* text, gdStatus want, const char* msg_part) {

@@ -1,8 +1,9 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Figures: PNG/SVG/PDF files are written, non-trivial, with a white
  * background; bad descriptions are rejected without leaving files. */
 #include <math.h>
 
-#include "gaitdyn/plot.h"
+#include "gaitdyn/app/plot.h"
 #include "test.h"
 
 /* size of a file in bytes, -1 when absent */

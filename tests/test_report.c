@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The HTML report: figures made from a results directory, embedded in one
  * page with the tables; malformed or empty directories are errors that leave
  * no page behind. */
 #include <math.h>
 #include <sys/stat.h>
 
-#include "gaitdyn/report.h"
+#include "gaitdyn/app/report.h"
 #include "test.h"
 
 /* write text to dir/name */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* no heap use in the real-time step functions.
  *
  * This executable is linked with -Wl,--wrap=malloc,--wrap=calloc,
@@ -10,11 +11,11 @@
 #include <stddef.h>
 #include <string.h>
 
-#include "gaitdyn/control.h"
-#include "gaitdyn/dynamics.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/swing.h"
-#include "internal.h"
+#include "gaitdyn/core/control.h"
+#include "gaitdyn/core/dynamics.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/trial/swing.h"
+#include "core/internal.h"
 #include "test.h"
 
 /* counting shims (GNU ld --wrap) */

@@ -1,16 +1,17 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of stride length and velocity from thigh/shank gyroscopes
  * (src/spatial.c): pendulum geometry against hand-computed cases, exact
  * integration, drift removal on sine + bias + ramp, stride length on the
  * synthetic walker (exact truth) from gyroscope-only input, with realistic
  * sensor errors, with a wrong knee prior and an asymmetric stance, the
  * comparison of the methods, and bad input. */
-#include "gaitdyn/spatial.h"
+#include "gaitdyn/gyro/spatial.h"
 
-#include "gaitdyn/c3d.h"
-#include "gaitdyn/filter.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/synth.h"
-#include "internal.h"
+#include "gaitdyn/io/c3d.h"
+#include "gaitdyn/core/filter.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/gyro/synth.h"
+#include "core/internal.h"
 #include "test.h"
 
 #define PI 3.14159265358979323846

@@ -1,5 +1,6 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Every gdStatus and gdWarning has a non-empty, unique message. */
-#include "gaitdyn/types.h"
+#include "gaitdyn/core/types.h"
 #include "test.h"
 
 int main(void) {

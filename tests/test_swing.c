@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of src/swing.c: foot geometry, the energy balance of the closed
  * loop, scraping without enough passive flexion and its prevention by the
  * paper's controller, clearance growing with the flexion gain, replay of a
@@ -7,8 +8,8 @@
 #include <math.h>
 #include <string.h>
 
-#include "gaitdyn/kinematics.h"
-#include "gaitdyn/swing.h"
+#include "gaitdyn/core/kinematics.h"
+#include "gaitdyn/trial/swing.h"
 #include "test.h"
 
 #define DEG 0.017453292519943295

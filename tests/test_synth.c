@@ -1,17 +1,18 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of the synthetic walker (src/synth.c): self-consistent geometry
  * (stance ankle stationary, forward kinematics of the angles land on the
  * ankle path), rates and accelerations = derivatives of the angles, events
  * consistent with the phase, knee targets, exact stride length, sensor
  * models (noise statistics, 3-axis embedding, accelerometer gravity), the
  * multi-speed option, bad settings and allocation failures. */
-#include "gaitdyn/synth.h"
+#include "gaitdyn/gyro/synth.h"
 
 #include <string.h>
 
-#include "gaitdyn/model.h"
-#include "gaitdyn/trial.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/trial/trial.h"
 
-#include "internal.h"
+#include "core/internal.h"
 #include "test.h"
 
 #define PI 3.14159265358979323846

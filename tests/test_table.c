@@ -1,9 +1,10 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests for src/io/table.c and src/io/unit.c: columns, units from name
  * suffixes, conversion to SI, lookup, metadata, time and finiteness checks,
  * and allocation failure at every allocation. */
 #include <math.h>
 
-#include "gaitdyn/io.h"
+#include "gaitdyn/io/io.h"
 #include "io/io_internal.h"
 #include "test.h"
 

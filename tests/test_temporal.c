@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of src/temporal.c: temporal parameters of two legs from hand-made
  * events with known answers, bouts separated by a pause, turn flags from a
  * heading rotation, statistics and asymmetry. */
@@ -5,8 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/events.h"
-#include "gaitdyn/temporal.h"
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/gyro/temporal.h"
 #include "test.h"
 
 #ifndef M_PI

@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests for src/io/trc.c: the .trc layout (5 header lines, gaps as empty
  * cells, trailing tabs), every error, the writer and write->read round trip,
  * the shared OpenSim marker files, allocation failure. */
 #include <math.h>
 
-#include "gaitdyn/io.h"
-#include "internal.h"
+#include "gaitdyn/io/io.h"
+#include "core/internal.h"
 #include "test.h"
 
 static const char* small_trc =

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of src/trial.c: the whole-trial pipeline against analytic torques,
  * the paper's eq. 1.6 with the eq. 3.6 constants, filter behaviour, bad input,
  * allocation failures; and real-data evidence (when ../shared/data exists):
@@ -7,14 +8,14 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/anthro.h"
-#include "gaitdyn/dynamics.h"
-#include "gaitdyn/filter.h"
-#include "gaitdyn/io.h"
-#include "gaitdyn/kinematics.h"
-#include "gaitdyn/model.h"
-#include "gaitdyn/trial.h"
-#include "internal.h"
+#include "gaitdyn/core/anthro.h"
+#include "gaitdyn/core/dynamics.h"
+#include "gaitdyn/core/filter.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/core/kinematics.h"
+#include "gaitdyn/core/model.h"
+#include "gaitdyn/trial/trial.h"
+#include "core/internal.h"
 #include "test.h"
 
 #define PI 3.14159265358979323846

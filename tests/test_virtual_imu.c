@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Tests of src/virtual_imu.c, and the virtual-gyroscope evidence: thigh and
  * shank angular rate made from real marker data (GTK treadmill 100 Hz,
  * OpenSim subject01_walk1 60 Hz upsampled to 120 Hz, and the C3D gait trials
@@ -10,9 +11,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "gaitdyn/events.h"
-#include "gaitdyn/imu.h"
-#include "gaitdyn/virtual_imu.h"
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/gyro/imu.h"
+#include "gaitdyn/gyro/virtual_imu.h"
 #include "gyro_testdata.h"
 #include "test.h"
 

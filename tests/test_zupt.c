@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests for src/zupt.c: stride length of a foot IMU by zero-velocity
  * updates. Exact: a synthetic foot that rests, rolls, lifts, pitches and
  * lands a known distance ahead, in an arbitrary mounting, with and without a
@@ -8,9 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gaitdyn/io.h"
-#include "gaitdyn/virtual_imu.h"
-#include "gaitdyn/zupt.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/gyro/virtual_imu.h"
+#include "gaitdyn/gyro/zupt.h"
 #include "test.h"
 
 #ifndef M_PI

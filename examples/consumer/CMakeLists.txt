@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A project outside the gaitdyn tree that uses the installed library:
 #   cmake -S examples/consumer -B /tmp/c -DCMAKE_PREFIX_PATH=<gaitdyn prefix>
 cmake_minimum_required(VERSION 3.20)

@@ -1,7 +1,8 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Smallest program against an installed gaitdyn: low-pass a noisy signal
  * with the zero-lag Butterworth and report the residual. Exit 0 on success. */
 #include <gaitdyn/gaitdyn.h>
-#include <gaitdyn/filter.h>
+#include <gaitdyn/core/filter.h>
 #include <math.h>
 #include <stdio.h>
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io: atomic output. Data go to PATH.tmp.XXXXXX in the directory of
  * PATH (same file system, so rename(2) is atomic); commit renames it onto
  * PATH, abort or any error removes it. No partial output is ever left. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: C3D reader (see include/gaitdyn/c3d.h).
  *
  * Layout (c3d.org "The C3D File Format User Guide"; cross-checked against the
@@ -22,8 +23,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gaitdyn/c3d.h"
-#include "internal.h"
+#include "gaitdyn/io/c3d.h"
+#include "core/internal.h"
 
 #define BLOCK 512
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io: CSV tables (RFC 4180, parsed by libcsv).
  *
  * Layout read: optional "# key: value" metadata and "#" comment lines, one

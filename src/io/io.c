@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io: the table formats by file name, and reading/writing any of
  * them through one call (used by the CLI and by commands that accept
  * several input formats). */
 #include <ctype.h>
 #include <string.h>
 
-#include "gaitdyn/c3d.h"
+#include "gaitdyn/io/c3d.h"
 #include "io_internal.h"
 
 /* case-insensitive equality */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io internals shared by the format readers (never installed).
  *
  * - gdiLines: a line reader over a file or a memory buffer that counts lines,
@@ -9,8 +10,8 @@
 
 #include <stdio.h>
 
-#include "gaitdyn/io.h"
-#include "internal.h"
+#include "gaitdyn/io/io.h"
+#include "core/internal.h"
 
 /* longest accepted line, bytes (a longer one is reported as malformed) */
 #define GDI_LINE_MAX ((size_t)64 << 20)

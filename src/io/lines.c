@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io: the line reader and strict number parser shared by the text
  * formats (CSV, .mot/.sto, .trc). */
 #include <errno.h>

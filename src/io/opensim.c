@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io: OpenSim .mot/.sto files (peers-and-formats.md §3.1).
  *
  * Reading follows OpenSim's own tolerant rules: scan to the line that is

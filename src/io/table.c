@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io: gdTable, the time-series container every reader fills and
  * every writer reads: named double columns with units, per-row source lines
  * and header metadata. All memory through gdi_malloc. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io: OpenSim .trc marker trajectories (PathFileType 4,
  * peers-and-formats.md §3.2).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io: units recognised from column-name suffixes, and the one place
  * where non-SI units (degrees, millimetres, g, ...) get their SI factors. */
 #include <string.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bad input: messages name the file and key (or line:column), exit 1, no output left behind
 printf '{"continuous_torque_Nm": 0.3, "peak_torque_Nm": 1.2, "no_load_speed_rpm": 6000, "efficiency": 0.8}\n' > nokey.json
 "$GAITDYN" actuator synth:1.2 --motor nokey.json -o out.json && exit 3

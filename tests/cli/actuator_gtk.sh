@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # knee demand of a recorded trial (GTK subject 7 moments, N·m/kg x 67.2 kg), whole strides
 [ -d "$DATA/gtk-leg2d-treadmill-subject7" ] || exit 77
 "$GAITDYN" actuator --mass 67.2 "$DATA/gtk-leg2d-treadmill-subject7/refresults.csv" \

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # knee demand of the paper preset at three walking speeds (synthetic walker,
 # swing window), checked against a motor + gearbox: passes at 0.8 m/s, fails
 # on speed at 1.6 m/s

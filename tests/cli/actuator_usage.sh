@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # usage errors exit 2
 "$GAITDYN" actuator synth:1.2 && exit 1
 "$GAITDYN" actuator synth:fast -o d.json && exit 1

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Bad inputs: a missing file, a CSV without leg angles, angles without units,
 # an unsupported type; each a clear message, exit 1, and no results left.
 "$GAITDYN" analyze -q missing.csv -o r1; echo "exit $?"

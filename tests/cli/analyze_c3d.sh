@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # From a C3D file to torques, strides and a report in one command: Plug-in
 # Gait markers of gait-pig.c3d, its EVENT group for the strides.
 [ -d "$DATA/c3d-org-samples" ] || { echo "no shared data"; exit 77; }

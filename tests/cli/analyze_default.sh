@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The main job with no input runs the built-in synthetic trial and writes
 # every results file and the report.
 "$GAITDYN" analyze -q -o res || exit 1

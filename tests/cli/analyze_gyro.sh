@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The main job on a gyroscope recording (two legs, thigh + shank, 3 s standing,
 # then walking with 1.1 s strides): events, strides with stride length from the
 # model's segment lengths, a summary; no torque files; the report reads it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Bad gyroscope recordings in the main job: the reader's message (file, line,
 # column), exit 1, and no results directory left behind.
 G=$(dirname "$0")/gyro_gen.awk

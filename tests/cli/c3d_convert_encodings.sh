@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # the six Eb015 encodings convert to the same numbers: the three integer files
 # exactly, the float files within the integer scale (0.0833 mm)
 [ -d "$DATA/c3d-org-samples" ] || exit 77

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # a truncated C3D file: clear message, exit 1, no output left behind
 [ -d "$DATA/c3d-org-samples" ] || exit 77
 head -c 60000 "$DATA/c3d-org-samples/sample_01/Eb015sr.c3d" > cut.c3d

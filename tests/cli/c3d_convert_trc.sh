@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # C3D (DEC, integer) -> .trc: marker trajectories only (Plug-in Gait outputs left out)
 [ -d "$DATA/c3d-org-samples" ] || exit 77
 $GAITDYN convert "$DATA/c3d-org-samples/sample_03/gait-pig.c3d" -o pig.trc || exit 1

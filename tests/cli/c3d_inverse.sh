@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # C3D markers straight into inverse dynamics: Plug-in Gait joint centres of
 # gait-pig.c3d -> thigh/shank angles -> hip and knee torque (fixed hip)
 [ -d "$DATA/c3d-org-samples" ] || exit 77

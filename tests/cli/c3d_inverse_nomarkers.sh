@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # a .trc without knee markers (OpenSim gait2354 walk1 has only thigh/shank clusters):
 # a message naming the file and the names tried, exit 1, no output file
 [ -d "$DATA/opensim-gait2354-subject01" ] || exit 77

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bad input: a clear message naming the file (and line), exit 1, no output left behind
 printf 'time_s,hip_flexion_rad,knee_flexion_rad\n0,0.1,0.2\n0.01,0.1,zero\n' > bad.csv
 "$GAITDYN" capacity bad.csv -o out.csv && exit 3

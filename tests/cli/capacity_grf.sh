@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # events from the force plate (--grf FILE:COLUMN) give the same strides as the
 # force-plate times typed in; the GTK raw file has NaN marker gaps in other columns
 [ -d "$DATA/gtk-leg2d-treadmill-subject7" ] || exit 77

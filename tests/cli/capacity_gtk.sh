@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # percent of capacity on GTK subject 7 (moments N·m/kg x 67.2 kg, height 1.72 m
 # estimated from the markers), heel strikes and toe-offs from the force plate
 [ -d "$DATA/gtk-leg2d-treadmill-subject7" ] || exit 77

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # the pipeline the issue describes: `gaitdyn inverse` output straight into
 # `capacity` and `actuator` (OpenSim subject01 left leg, Winter segments for
 # 72.6 kg, 1.80 m; the left swing 0.788-1.247 s from the force plates)

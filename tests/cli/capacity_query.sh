@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Anderson 2007 table test values through the query form (young male 75 kg,
 # 1.75 m): peak isometric knee extension 209.9 N·m at 64.9 deg, knee flexion
 # 112.0 N·m at 29.9 deg (active part; the passive part adds 0.59 N·m), a

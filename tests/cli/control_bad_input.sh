@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bad sensor file: no thigh column for the paper controller; exit 1, file and column named, no output
 printf '{"type": "paper"}\n' > paper.json
 printf 'time_s,knee_flexion_deg\n0,10\n0.01,11\n' > s.csv

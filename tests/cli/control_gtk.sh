@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # real data: the impedance controller (set B) over the GTK treadmill trial (thigh GTRO->LEK,
 # shank LEK->LM markers, force-plate load), 100 Hz recording run at 500 Hz
 [ -f "$DATA/gtk-leg2d-treadmill-subject7/rawdata.txt" ] || exit 77

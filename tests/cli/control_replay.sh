@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # the controller run open loop over a simulated swing's sensors gives the swing's own commands
 printf '{"type": "paper", "k_flex_Nms_per_rad": 20}\n' > paper.json
 "$GAITDYN" swing --preset winter75 --controller paper.json --knee-rate0 1.5 -o swing.csv > /dev/null || exit 1

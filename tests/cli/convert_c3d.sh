@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # C3D markers -> .trc -> CSV equals C3D -> CSV directly (gait-pig.c3d: 142 frames,
 # 49 markers, gaps as empty cells); the .trc header carries rate, counts and units
 [ -d "$DATA/c3d-org-samples" ] || exit 77

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # GTK rawdata.txt (tab separated, '%' header, NaN marker gaps) to CSV: the gaps
 # are refused by default and kept with --allow-nonfinite; TimeStamp becomes time_s
 [ -d "$DATA/gtk-leg2d-treadmill-subject7" ] || exit 77

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # a failed conversion leaves an existing output file untouched
 printf 'old content\n' > out.csv
 printf 'time_s,a\n0,1\n0,2\n' > in.csv

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # .mot -> CSV -> .mot on the OpenSim IK output: 73 rows x 24 columns, time renamed
 # time_s and back, every value identical after the round trip
 [ -d "$DATA/opensim-gait2354-subject01" ] || exit 77

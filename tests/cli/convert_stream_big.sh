@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CSV -> CSV of a large file streams row by row: 200000 rows at 1 kHz with --si,
 # every row written, degrees converted; a repeated time deep in the file is
 # named by its line and leaves no output

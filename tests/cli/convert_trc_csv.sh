@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # .trc -> CSV in SI units -> .trc -> CSV: 151 frames of 41 markers, mm -> m, same values
 [ -d "$DATA/opensim-gait2354-subject01" ] || exit 77
 "$GAITDYN" convert "$DATA/opensim-gait2354-subject01/subject01_walk1.trc" -o m.csv --si || exit 1

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # GTK treadmill markers (rawdata.txt, tab separated, m) -> controller sensor CSV:
 # thigh GTRO->LEK, shank LEK->LM (DESIGN §2 angles), ankle = 90° minus the angle
 # between the shank (ankle->knee) and the foot (HEE->MT5), dorsiflexion +;

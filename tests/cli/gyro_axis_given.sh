@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # explicit axis: z (the shank sagittal axis of the generator is (0.6, 0, 0.8))
 set -e
 G=$(dirname "$0")/gyro_gen.awk

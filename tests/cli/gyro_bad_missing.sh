@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 printf 'time_s,right_knee_angle_deg\n0,1\n0.01,2\n0.02,3\n' > in.csv
 $GAITDYN gyro in.csv -o strides.csv --events events.csv
 rc=$?

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 printf 'right_shank_gyr_x_dps\n0\n1\n2\n' > in.csv
 $GAITDYN gyro in.csv -o strides.csv
 rc=$?

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 G=$(dirname "$0")/gyro_gen.awk
 awk -v dur=10 -f "$G" | awk -F, -v OFS=, 'NR==401{$1="3.5"}1' > in.csv
 $GAITDYN gyro in.csv -o strides.csv --events events.csv

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 printf 'time_s,right_shank_gyr_x_rpm,right_shank_gyr_y_dps\n0,1,1\n0.01,2,2\n0.02,3,3\n' > in.csv
 $GAITDYN gyro in.csv -o strides.csv
 rc=$?

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 printf 'time_s,right_shank_gyr_x_dps\n0,1\n' > in.csv
 $GAITDYN gyro in.csv --events events.csv
 rc=$?

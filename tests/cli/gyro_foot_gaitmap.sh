@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # real foot IMUs (gaitmap subject 5047, 2 x 20 m with a turn, 204.8 Hz) in the
 # sensors' own axes: 3-axis gyroscopes and accelerometers of both feet as
 # {left,right}_foot_* columns. The axes and signs are found blind; the events

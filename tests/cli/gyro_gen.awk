@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Synthetic two-leg thigh+shank gyroscope recording for the gyro CLI tests.
 # Variables (awk -v): rate (Hz, 100), dur (s, 30), stand (s of standing at
 # the start, 0), T (stride time, s, 1.1), unit ("dps" or "rad_s"),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # real marker data (GTK treadmill subject 7): thigh and shank sagittal rates from the
 # RGTRO/RLEK/RLM markers (central differences, NaN where a marker is missing: short gaps
 # are interpolated); force-plate truth: HS 8.404 and 9.592 s, TO 7.986 and 9.173 s

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # a short NaN run (5 samples) and an empty field are interpolated
 set -e
 G=$(dirname "$0")/gyro_gen.awk

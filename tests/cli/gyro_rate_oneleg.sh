@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # right shank only, rad/s, no time column (--rate), no segment lengths, no standing
 set -e
 G=$(dirname "$0")/gyro_gen.awk

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A gyroscope CSV of gyro_gen.awk (time_s, {side}_{seg}_gyr_{x,y,z}_{dps|rad_s})
 # rewritten as an OpenSim .sto, for the gyro_sto* golden tests.
 # Default: the OpenSense IMU angular-velocity layout (STOFileAdapter_<Vec3>):

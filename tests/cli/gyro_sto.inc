@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Shared by the gyro_sto_bad_*.sh golden tests (sourced, not a test): a valid
 # two-leg OpenSense IMU angular-velocity .sto (gyro_gen.awk -> gyro_sto.awk;
 # header lines 1-5, labels on line 6: time femur_r_imu tibia_r_imu femur_l_imu

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Bad .sto gyroscope recordings in the main job: the reader's message (file,
 # line, column), exit 1, no results directory left behind; an OpenSim IK .sto
 # is still read as kinematics (its labels name no IMU).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A version 1 Storage .sto with the CSV's own scalar column names (time,
 # {side}_{seg}_gyr_{axis}_dps) reads as the CSV: identical strides.
 set -e

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # OpenSense IMU angular velocities (.sto, DataType=Vec3, rad/s, a pelvis IMU
 # that is ignored with a note) hold the same numbers as the deg/s CSV: gyro and
 # analyze give identical strides, events and summaries.

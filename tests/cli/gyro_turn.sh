@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # from 10 s on the shanks also rotate about the vertical by 45 deg per stride: turn flags
 set -e
 G=$(dirname "$0")/gyro_gen.awk

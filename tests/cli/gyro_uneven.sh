@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # jittered time stamps (±2 ms) are resampled onto a uniform grid
 set -e
 G=$(dirname "$0")/gyro_gen.awk

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # two legs, thigh + shank, 3 s standing then walking: events, strides, JSON
 set -e
 G=$(dirname "$0")/gyro_gen.awk

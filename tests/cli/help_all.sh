@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every command listed by `gaitdyn --help` answers --help with a usage line
 # and exit 0; the man page names every command.
 cmds=$("$GAITDYN" --help | awk '/^commands:/ {on = 1; next} on && /^  [a-z]/ {print $1} on && /^$/ {on = 0}')

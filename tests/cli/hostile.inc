@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Shared by the hostile_<command>_<case>.sh golden tests (sourced, not a test):
 # builds one hostile variant of a valid table and checks that a failing command
 # left no output behind.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # hostile input for gaitdyn analyze: time going back (tests/cli/hostile.inc):
 # a message naming the file (and line/column), exit 1, no output left behind
 . "$(dirname "$0")/hostile.inc"

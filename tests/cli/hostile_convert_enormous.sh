@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # hostile input for gaitdyn convert: an enormous CSV (GD_HOSTILE_BIG_MB, default
 # 32 MB, generated here; 200 MB measured at 29 s of CPU) streamed row by row, with a bad value on its very last
 # row: the message names that line and column, exit 1, and the partly written

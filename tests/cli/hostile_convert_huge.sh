@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # gaitdyn convert on hostile input (huge): a message naming file/line/column,
 # exit 1, no output file and no temporary file left behind
 printf 'time_s,knee_deg\n0,1e308\n0.01,1e309\n' > in.csv

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # gaitdyn convert on hostile input (missing file): a message naming file/line/column,
 # exit 1, no output file and no temporary file left behind
 :

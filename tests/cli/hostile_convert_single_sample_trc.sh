@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # gaitdyn convert on hostile input (single sample trc): a message naming file/line/column,
 # exit 1, no output file and no temporary file left behind
 printf 'time_s,HEE_x_mm,HEE_y_mm,HEE_z_mm\n0,1,2,3\n' > in.csv

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # gaitdyn convert on hostile input (truncated): a message naming file/line/column,
 # exit 1, no output file and no temporary file left behind
 printf 'time_s,knee_deg\n0,1\n0.01,2\n0.0' > in.csv

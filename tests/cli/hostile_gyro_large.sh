@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # hostile input for gaitdyn gyro: a large recording (GD_HOSTILE_BIG_MB / 4 s of
 # walking x 100, default 800 s at 100 Hz, ~9 MB) with a 0.5 s NaN gap near its
 # end: the message names the line and column, exit 1, no output left behind

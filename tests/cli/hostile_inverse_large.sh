@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # hostile input for gaitdyn inverse: a large table (GD_HOSTILE_BIG_MB / 8, default
 # 4 MB, ~140000 rows at 100 Hz) read whole, with NaN on its last row: the message
 # names that line and column, exit 1, no output left behind

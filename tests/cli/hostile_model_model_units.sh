@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # hostile input for gaitdyn model: a key with an unknown unit suffix: a message naming the
 # file (line:column for syntax errors, the key otherwise), exit 1, no output left behind
 . "$(dirname "$0")/hostile.inc"

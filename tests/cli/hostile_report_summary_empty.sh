@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # hostile input for gaitdyn report: an empty summary.json in a results directory
 # written by gaitdyn analyze: a message naming the file, exit 1, no page left behind
 . "$(dirname "$0")/hostile.inc"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # every c3d.org sample file reads
 [ -d "$DATA/c3d-org-samples" ] || exit 77
 n=0

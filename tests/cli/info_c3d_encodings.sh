@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # the six Eb015 files (Intel/DEC/SGI x integer/float) give the same summary
 [ -d "$DATA/c3d-org-samples" ] || exit 77
 d="$DATA/c3d-org-samples/sample_01"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Motion Analysis file whose EVENT:SUBJECTS has a dimension of 128 (an
 # unsigned byte that a signed reading turns negative)
 [ -d "$DATA/c3d-org-samples" ] || exit 77

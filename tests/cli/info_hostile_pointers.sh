@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # corrupted header parameter pointer and processor byte; garbage; empty
 [ -d "$DATA/c3d-org-samples" ] || exit 77
 src="$DATA/c3d-org-samples/sample_01/Eb015pi.c3d"

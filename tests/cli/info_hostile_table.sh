@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # tables that are not tables: binary data named .csv, a ragged CSV, a .mot without endheader, unknown extension
 head -c 3000 /dev/urandom > bin.csv
 $GAITDYN info bin.csv && exit 3

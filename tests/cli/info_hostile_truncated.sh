@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # a C3D file cut inside its parameter section, and one cut inside the data
 [ -d "$DATA/c3d-org-samples" ] || exit 77
 head -c 3000 "$DATA/c3d-org-samples/sample_03/gait-pig.c3d" > cut.c3d

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # which markers the sagittal angles use, and the detected walking direction:
 # Plug-in Gait joint centres (walking +x and -x), Helen Hayes/Motion Analysis
 # names, GTK 2-D treadmill CSV; a file without knee markers names what it tried

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bad input: cut-off above Nyquist
 awk -v mode=thigh -f "$(dirname "$0")/inverse_gen.awk" > a.csv
 "$GAITDYN" inverse a.csv --cutoff 60 -o out.csv; rc=$?

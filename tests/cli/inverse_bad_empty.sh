@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bad input: empty file
 : > empty.csv
 "$GAITDYN" inverse empty.csv -o out.csv; rc=$?

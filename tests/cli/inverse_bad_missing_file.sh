@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bad input: missing input file
 : no file
 "$GAITDYN" inverse no_such.csv -o out.csv; rc=$?

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # usage error in the [model] options: model_conflict
 awk -v mode=thigh -f "$(dirname "$0")/inverse_gen.awk" > a.csv
 "$GAITDYN" inverse --preset paper --mass 70 --height 1.7 a.csv -o out.csv; rc=$?

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # usage error in the [model] options: model_sex
 awk -v mode=thigh -f "$(dirname "$0")/inverse_gen.awk" > a.csv
 "$GAITDYN" inverse --mass 70 --height 1.7 --sex x a.csv -o out.csv; rc=$?

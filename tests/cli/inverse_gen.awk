@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # inverse_gen.awk: a synthetic swing-like trial for the inverse CLI tests.
 # awk -v mode=thigh|joints -v n=N -v hz=HZ -f inverse_gen.awk
 # thigh: time_s, thigh_angle_deg, shank_angle_deg; joints: time_s,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # the same motion given as thigh/shank angles and as hip/knee flexion with a
 # 3° pelvis tilt gives the same torques; a JSON model file is accepted and
 # recorded; filtered (6 Hz, default) torques stay within 3 % of the peak of

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # [model] from anthropometry: de Leva (female) and measured lengths are recorded in
 # the output; a longer measured shank with the same body raises the static knee torque
 set -e

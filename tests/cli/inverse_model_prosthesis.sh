@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # [model] with a prosthetic shank: pylon 1.2 kg (com 0.15 m from the knee) + foot
 # 0.6 kg 0.04 m below a 0.42 m pylon lump to 1.8 kg with com 0.25333 m; a straight
 # leg held at 30° then needs knee torque −m2 a2 g sin 30° = −2.2369 N·m

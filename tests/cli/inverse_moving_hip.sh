@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # a hip accelerating upward at 2 m/s² (hip_y_m = t²) under a straight leg held at
 # 30°: gravity acts as g + 2, so the paper preset's knee torque is
 # −m2 a2 (g + 2) sin 30° = −(4.57168 / 9.81)(11.81)(0.5) = −2.75186 N·m, exact

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # OpenSim IK file (inDegrees=yes), left leg: the swing 0.80-1.24 s has a
 # knee torque that brakes the extending knee (negative, flexion +) before
 # heel strike with a peak of 15-30 N·m; columns and model source recorded;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # OpenSim IK file with --moving-hip: the hip centre from pelvis_tx/ty/tilt and
 # subject01's hip_l offset in the pelvis (from its .osim); the left-swing knee
 # torque keeps its shape (peak 15-30 N·m) and the hip acceleration is recorded

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # physics: a straight leg held still at 30° forward (θt = 30°, θs = −30°) with the
 # paper preset: knee torque = −m2 g a2 sin 30° = −2.28584 N·m (eq. 1.6 with the
 # eq. 3.6 constant 4.57168 N·m), hip torque T1 = Γ1 − Γ2 = (g1 + g2)/2

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # a model written with -o reads back (--model) to the same printed parameters
 set -e
 "$GAITDYN" model --mass 68 --height 1.72 --anthro deleva --sex f -o leg.json > a.txt

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Golden CLI test runner: run.sh TEST.sh GAITDYN_BINARY SHARED_DATA_DIR
 # Runs TEST.sh with $GAITDYN, $DATA and a fresh $TMP; compares the exit code
 # with TEST.sh.exit (default 0) and requires every line of TEST.sh.stdout.glob

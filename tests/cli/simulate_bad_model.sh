@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bad input: model
 "$GAITDYN" simulate --preset nosuch -o traj.csv ; rc=$?
 [ -e traj.csv ] && { echo "output left behind"; exit 99; }

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bad input: unknown
 "$GAITDYN" simulate --speed 3 -o traj.csv ; rc=$?
 [ -e traj.csv ] && { echo "output left behind"; exit 99; }

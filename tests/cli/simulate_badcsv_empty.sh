@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bad input: hip torque file (empty)
 printf '' > hip.csv
 "$GAITDYN" simulate --hip-torque-csv hip.csv -o traj.csv; rc=$?

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # an orifice damper with the valve at 30 % only removes energy: the total
 # energy never rises, ends lower, and damper power (torque x knee rate) <= 0
 set -e

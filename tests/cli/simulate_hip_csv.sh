@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # a hip torque file with a constant 5 N·m (in ms and N·m) gives the same
 # trajectory as --hip-torque 5
 set -e

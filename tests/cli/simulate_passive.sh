@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # undamped passive swing of the paper preset: 601 samples, total energy
 # (kinetic + potential columns) constant to 1e-8 relative, knee = thigh + shank
 set -e

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # --stop-at-extension ends a passive swing at the sample where the knee,
 # extending, reaches full extension: last knee <= 0, the one before > 0
 set -e

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # malformed JSON and an out-of-range value: line:column / key named, exit 1, no output
 printf '{\n  "type": "paper",\n  "k_flex_Nms_per_rad": 13,\n}\n' > bad.json
 "$GAITDYN" swing --controller bad.json -o swing.csv; rc=$?

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # a recorded hip torque (the hip PD's own output, replayed) reproduces the swing
 "$GAITDYN" swing --preset winter75 -o pd.csv > pd.txt || exit 1
 grep -v '^#' pd.csv | awk -F, 'NR == 1 { print "time_s,hip_torque_Nm"; next } { print $1 "," $11 }' > hip.csv

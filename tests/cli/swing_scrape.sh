@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # stiff toe-off (knee flexing at 1 rad/s): the passive knee scrapes, the paper controller clears
 "$GAITDYN" swing --preset winter75 --type passive --knee-rate0 1 > passive.txt || exit 1
 "$GAITDYN" swing --preset winter75 --type paper --k-flex 13 --knee-rate0 1 > paper.txt || exit 1

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # --help, and usage errors exit 2
 "$GAITDYN" swing --help || exit 1
 "$GAITDYN" swing --valve; rc=$?

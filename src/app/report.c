@@ -1,0 +1,619 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* gaitdyn: HTML report of a results directory (report layer).
+ *
+ * Reads the files `gaitdyn analyze` writes (docs/results.md), draws the
+ * figures with gd_plot_write() into DIR/figures, and writes one HTML page
+ * with the figures embedded as base64 PNG (self-contained: no external file,
+ * script or font) plus the summary and per-stride tables. CSV files are read
+ * as text through libcsv because the tables mix numbers and labels (side,
+ * event); summary.json is read with cJSON. */
+#include <cjson/cJSON.h>
+#include <csv.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/app/plot.h"
+#include "gaitdyn/app/report.h"
+#include "core/internal.h"
+
+const gdReportOptions gd_report_default_options = {NULL, "png", 200};
+
+/* ------------------------------------------------------------ text tables */
+
+/* a CSV file as text cells; row 0 is the header */
+typedef struct textTable {
+  size_t nrows, ncols, cap; /* rows including the header */
+  char** cell;              /* nrows * ncols strings */
+  size_t row_fill;          /* fields of the row being read */
+  int bad;                  /* ragged or out of memory */
+} textTable;
+
+static void text_free(textTable* t) {
+  if (!t->cell) return;
+  /* complete rows, then the fields of a row cut short */
+  size_t n = t->nrows ? t->nrows * t->ncols + t->row_fill : t->ncols;
+  for (size_t i = 0; i < n; i++) gdi_free(t->cell[i]);
+  gdi_free(t->cell);
+  memset(t, 0, sizeof *t);
+}
+
+/* libcsv field callback: append a field to the current row */
+static void on_field(void* s, size_t len, void* data) {
+  textTable* t = data;
+  if (t->bad) return;
+  if (t->nrows == 0) {
+    /* header: grow the column count */
+    if (t->ncols + 1 > t->cap) {
+      size_t cap = t->cap ? 2 * t->cap : 16;
+      char** c = gdi_realloc(t->cell, cap * sizeof *c);
+      if (!c) { t->bad = 1; return; }
+      t->cell = c;
+      t->cap = cap;
+    }
+  } else {
+    if (t->row_fill >= t->ncols) { t->bad = 1; return; }
+    size_t need = (t->nrows + 1) * t->ncols;
+    if (need > t->cap) {
+      size_t cap = t->cap * 2 > need ? t->cap * 2 : need;
+      char** c = gdi_realloc(t->cell, cap * sizeof *c);
+      if (!c) { t->bad = 1; return; }
+      t->cell = c;
+      t->cap = cap;
+    }
+  }
+  char* v = gdi_malloc(len + 1);
+  if (!v) { t->bad = 1; return; }
+  memcpy(v, s, len);
+  v[len] = 0;
+  size_t idx = t->nrows == 0 ? t->ncols++ : t->nrows * t->ncols + t->row_fill;
+  t->cell[idx] = v;
+  t->row_fill++;
+}
+
+/* libcsv row callback: close the current row */
+static void on_row(int c, void* data) {
+  (void)c;
+  textTable* t = data;
+  if (t->bad) return;
+  if (t->nrows > 0 && t->row_fill != t->ncols) {
+    /* a ragged row: free what it holds and flag */
+    for (size_t k = 0; k < t->row_fill; k++) gdi_free(t->cell[t->nrows * t->ncols + k]);
+    t->row_fill = 0;
+    t->bad = 1;
+    return;
+  }
+  if (t->ncols == 0) return;
+  t->nrows++;
+  t->row_fill = 0;
+}
+
+/* read path into t, skipping '#' comment lines; 0 when absent, 1 when read,
+ * -1 when malformed (message in err) */
+static int text_read(const char* path, textTable* t, char* err, size_t err_sz) {
+  memset(t, 0, sizeof *t);
+  FILE* f = fopen(path, "rb");
+  if (!f) return 0;
+  struct csv_parser p;
+  if (csv_init(&p, CSV_APPEND_NULL) != 0) {
+    fclose(f);
+    gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: cannot start the CSV parser", path);
+    return -1;
+  }
+  char line[65536];
+  long ln = 0;
+  while (fgets(line, sizeof line, f)) {
+    ln++;
+    if (line[0] == '#') continue;
+    if (csv_parse(&p, line, strlen(line), on_field, on_row, t) != strlen(line) || t->bad) {
+      gdi_errf(err, err_sz, GD_ERR_FORMAT, "%s:%ld: malformed CSV row (expected %zu fields)", path, ln, t->ncols);
+      csv_free(&p);
+      fclose(f);
+      text_free(t);
+      return -1;
+    }
+  }
+  csv_fini(&p, on_field, on_row, t);
+  csv_free(&p);
+  fclose(f);
+  if (t->bad || t->nrows == 0) {
+    gdi_errf(err, err_sz, GD_ERR_FORMAT, "%s: malformed or empty CSV", path);
+    text_free(t);
+    return -1;
+  }
+  return 1;
+}
+
+static const char* cell(const textTable* t, size_t r, size_t c) { return t->cell[r * t->ncols + c]; }
+
+static long text_col(const textTable* t, const char* name) {
+  for (size_t c = 0; c < t->ncols; c++)
+    if (!strcmp(cell(t, 0, c), name)) return (long)c;
+  return -1;
+}
+
+/* numeric column c of rows 1.. into a new array (NaN where not a number) */
+static double* text_numbers(const textTable* t, size_t c) {
+  double* v = gdi_malloc((t->nrows ? t->nrows : 1) * sizeof *v);
+  if (!v) return NULL;
+  for (size_t r = 1; r < t->nrows; r++) {
+    char* end;
+    const char* s = cell(t, r, c);
+    double x = strtod(s, &end);
+    v[r - 1] = end != s && *end == 0 ? x : NAN;
+  }
+  return v;
+}
+
+/* --------------------------------------------------------------- output */
+
+/* write s with HTML special characters escaped */
+static void html_text(FILE* f, const char* s) {
+  for (; *s; s++) {
+    switch (*s) {
+      case '<': fputs("&lt;", f); break;
+      case '>': fputs("&gt;", f); break;
+      case '&': fputs("&amp;", f); break;
+      case '"': fputs("&quot;", f); break;
+      default: fputc(*s, f);
+    }
+  }
+}
+
+/* base64 of a file's bytes (RFC 4648), written to f; 0 on failure */
+static int base64_file(FILE* f, const char* path) {
+  static const char b64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  FILE* in = fopen(path, "rb");
+  if (!in) return 0;
+  unsigned char b[3];
+  size_t n;
+  while ((n = fread(b, 1, 3, in)) > 0) {
+    unsigned v = (unsigned)b[0] << 16 | (n > 1 ? (unsigned)b[1] << 8 : 0) | (n > 2 ? b[2] : 0);
+    fputc(b64[v >> 18 & 63], f);
+    fputc(b64[v >> 12 & 63], f);
+    fputc(n > 1 ? b64[v >> 6 & 63] : '=', f);
+    fputc(n > 2 ? b64[v & 63] : '=', f);
+  }
+  fclose(in);
+  return 1;
+}
+
+/* readable unit text for an axis label */
+static const char* unit_text(gdUnit u) {
+  switch (u) {
+    case GD_UNIT_DEG: return "deg";
+    case GD_UNIT_RAD: return "rad";
+    case GD_UNIT_RAD_S: return "rad/s";
+    case GD_UNIT_DPS: return "deg/s";
+    case GD_UNIT_NM: return "N·m";
+    case GD_UNIT_NM_KG: return "N·m/kg";
+    case GD_UNIT_W: return "W";
+    case GD_UNIT_W_KG: return "W/kg";
+    case GD_UNIT_J: return "J";
+    case GD_UNIT_PCT: return "%";
+    case GD_UNIT_M: return "m";
+    case GD_UNIT_M_S: return "m/s";
+    case GD_UNIT_S: return "s";
+    default: return "";
+  }
+}
+
+/* a figure made for the page */
+typedef struct figure {
+  char file[4096];    /* path of the separate figure file */
+  char png[4096];     /* path of the PNG embedded in the page */
+  char caption[512];
+} figure;
+
+#define MAX_FIGURES 24
+
+typedef struct report {
+  const char* dir;
+  const gdReportOptions* opt;
+  figure fig[MAX_FIGURES];
+  int nfig;
+  char* err;
+  size_t err_sz;
+} report;
+
+/* draw p as dir/figures/<name>.<ext> and, when ext is not png, also as PNG for
+ * the page */
+static gdStatus add_figure(report* r, const gdPlot* p, const char* name, const char* caption) {
+  if (r->nfig >= MAX_FIGURES) return GD_OK;
+  figure* fg = &r->fig[r->nfig];
+  snprintf(fg->file, sizeof fg->file, "%s/figures/%s.%s", r->dir, name, r->opt->figure_ext);
+  snprintf(fg->png, sizeof fg->png, "%s/figures/%s.png", r->dir, name);
+  snprintf(fg->caption, sizeof fg->caption, "%s", caption);
+  GD_TRY(gd_plot_write(p, fg->file, r->err, r->err_sz));
+  if (strcmp(r->opt->figure_ext, "png") != 0) GD_TRY(gd_plot_write(p, fg->png, r->err, r->err_sz));
+  r->nfig++;
+  return GD_OK;
+}
+
+/* cycle.csv: one figure per quantity, mean ± SD per side against % of cycle */
+static gdStatus cycle_figures(report* r, const textTable* t) {
+  long xc = text_col(t, "gait_cycle_pct");
+  if (xc < 0) return gdi_errf(r->err, r->err_sz, GD_ERR_FORMAT, "%s/cycle.csv: no gait_cycle_pct column", r->dir);
+  gdStatus st = GD_OK;
+  double* x = text_numbers(t, (size_t)xc);
+  if (!x) return GD_ERR_NOMEM;
+  int* done = gdi_calloc(t->ncols, sizeof *done);
+  if (!done) { gdi_free(x); return GD_ERR_NOMEM; }
+  for (size_t c = 0; c < t->ncols && st == GD_OK; c++) {
+    const char* name = cell(t, 0, c);
+    const char* mean = strstr(name, "_mean");
+    if (done[c] || !mean) continue;
+    /* quantity stem without the side prefix, and the unit */
+    const char* stem = name;
+    if (!strncmp(stem, "left_", 5)) stem += 5;
+    else if (!strncmp(stem, "right_", 6)) stem += 6;
+    size_t stem_len = (size_t)(mean - stem);
+    gdUnit u = gd_unit_from_name(name, NULL);
+    gdPlotSeries s[4];
+    double* buf[8] = {0};
+    int ns = 0, nb = 0;
+    const char* sides[3] = {"left_", "right_", ""};
+    const char* labels[3] = {"left", "right", "mean"};
+    for (int k = 0; k < 3; k++) {
+      char mname[256], sname[256];
+      snprintf(mname, sizeof mname, "%s%.*s_mean%s", sides[k], (int)stem_len, stem, mean + 5);
+      snprintf(sname, sizeof sname, "%s%.*s_sd%s", sides[k], (int)stem_len, stem, mean + 5);
+      long mc = text_col(t, mname), sc = text_col(t, sname);
+      if (mc < 0) continue;
+      done[mc] = 1;
+      if (sc >= 0) done[sc] = 1;
+      double* m = text_numbers(t, (size_t)mc);
+      double* sd = sc >= 0 ? text_numbers(t, (size_t)sc) : NULL;
+      buf[nb++] = m;
+      buf[nb++] = sd;
+      if (!m || (sc >= 0 && !sd)) { st = GD_ERR_NOMEM; break; }
+      s[ns] = (gdPlotSeries){x, m, sd, t->nrows - 1, labels[k], GD_LINE_SOLID, k};
+      ns++;
+    }
+    if (st == GD_OK && ns > 0) {
+      char title[256], ylabel[300], fname[256], caption[400];
+      snprintf(title, sizeof title, "%.*s", (int)stem_len, stem);
+      for (char* q = title; *q; q++) if (*q == '_') *q = ' ';
+      snprintf(ylabel, sizeof ylabel, "%s (%s)", title, unit_text(u));
+      /* sentence case for the title: "Knee torque" */
+      if (title[0] >= 'a' && title[0] <= 'z') title[0] = (char)(title[0] - 'a' + 'A');
+      snprintf(fname, sizeof fname, "cycle_%.*s", (int)stem_len, stem);
+      snprintf(caption, sizeof caption, "%s over the gait cycle (heel strike to heel strike, 101 points): mean ± SD across strides.", title);
+      gdPlot p = {title, "gait cycle (%)", ylabel, s, ns, 0, 100, NAN, NAN, NULL, 0, NULL, 0, 0};
+      st = add_figure(r, &p, fname, caption);
+    }
+    for (int k = 0; k < nb; k++) gdi_free(buf[k]);
+  }
+  gdi_free(done);
+  gdi_free(x);
+  return st;
+}
+
+/* events.csv: a time line, one row of marks per side and event type */
+static gdStatus event_figure(report* r, const textTable* t) {
+  long tc = text_col(t, "time_s"), sc = text_col(t, "side"), ec = text_col(t, "event");
+  if (tc < 0 || sc < 0 || ec < 0)
+    return gdi_errf(r->err, r->err_sz, GD_ERR_FORMAT, "%s/events.csv: expected columns time_s, side, event", r->dir);
+  size_t n = t->nrows - 1;
+  if (n == 0) return GD_OK;
+  double* tv = text_numbers(t, (size_t)tc);
+  double* xs = gdi_malloc(6 * n * sizeof *xs);
+  double* ys = gdi_malloc(6 * n * sizeof *ys);
+  gdStatus st = GD_OK;
+  if (!tv || !xs || !ys) st = GD_ERR_NOMEM;
+  gdPlotSeries s[6];
+  int ns = 0;
+  const char* side[2] = {"left", "right"};
+  const char* ev[3] = {"HS", "TO", "MS"};
+  const char* evname[3] = {"heel strike", "toe-off", "mid-swing"};
+  char labels[6][64];
+  for (int a = 0; a < 2 && st == GD_OK; a++)
+    for (int b = 0; b < 3; b++) {
+      double* x = xs + (size_t)(a * 3 + b) * n;
+      double* y = ys + (size_t)(a * 3 + b) * n;
+      size_t m = 0;
+      for (size_t i = 0; i < n; i++)
+        if (!strcmp(cell(t, i + 1, (size_t)sc), side[a]) && !strcmp(cell(t, i + 1, (size_t)ec), ev[b])) {
+          x[m] = tv[i];
+          y[m] = (a ? 2.0 : 1.0) + 0.2 * (b - 1);
+          m++;
+        }
+      if (!m) continue;
+      snprintf(labels[ns], sizeof labels[ns], "%s %s", side[a], evname[b]);
+      s[ns] = (gdPlotSeries){x, y, NULL, m, labels[ns], GD_LINE_POINTS, b};
+      ns++;
+    }
+  if (st == GD_OK && ns > 0) {
+    gdPlot p = {"Gait events", "time (s)", "left (1) / right (2)", s, ns, NAN, NAN, 0.4, 2.9, NULL, 0, NULL, 1000, 380};
+    st = add_figure(r, &p, "events", "Detected gait events on a time line (heel strike, toe-off, mid-swing per side).");
+  }
+  gdi_free(tv);
+  gdi_free(xs);
+  gdi_free(ys);
+  return st;
+}
+
+/* actuator.csv: demand against walking speed */
+static gdStatus actuator_figures(report* r, const textTable* t) {
+  long vc = text_col(t, "speed_m_s");
+  if (vc < 0) return GD_OK;
+  double* v = text_numbers(t, (size_t)vc);
+  if (!v) return GD_ERR_NOMEM;
+  /* recorded trials of unknown speed: the table only, no figure */
+  int finite = 0;
+  for (size_t i = 0; i + 1 < t->nrows; i++) finite += isfinite(v[i]) != 0;
+  if (finite < 2) {
+    gdi_free(v);
+    return GD_OK;
+  }
+  const char* torque[4] = {"knee_peak_torque_Nm", "knee_rms_torque_Nm", "hip_peak_torque_Nm", "motor_peak_torque_Nm"};
+  const char* power[3] = {"knee_peak_positive_power_W", "knee_peak_negative_power_W", "hip_peak_positive_power_W"};
+  gdStatus st = GD_OK;
+  for (int fig = 0; fig < 2 && st == GD_OK; fig++) {
+    const char** names = fig ? power : torque;
+    int nn = fig ? 3 : 4;
+    gdPlotSeries s[4];
+    double* buf[4] = {0};
+    int ns = 0;
+    for (int k = 0; k < nn; k++) {
+      long c = text_col(t, names[k]);
+      if (c < 0) continue;
+      buf[ns] = text_numbers(t, (size_t)c);
+      if (!buf[ns]) { st = GD_ERR_NOMEM; break; }
+      char* lab = gdi_malloc(64);
+      if (!lab) { gdi_free(buf[ns]); st = GD_ERR_NOMEM; break; }
+      snprintf(lab, 64, "%s", names[k]);
+      for (char* q = lab; *q; q++) if (*q == '_') *q = ' ';
+      s[ns] = (gdPlotSeries){v, buf[ns], NULL, t->nrows - 1, lab, k ? GD_LINE_DASHED : GD_LINE_SOLID, k};
+      ns++;
+    }
+    if (st == GD_OK && ns > 0) {
+      gdPlot p = {fig ? "Actuator power demand" : "Actuator torque demand", "walking speed (m/s)",
+                  fig ? "power (W)" : "torque (N·m)", s, ns, NAN, NAN, NAN, NAN, NULL, 0, NULL, 0, 0};
+      st = add_figure(r, &p, fig ? "actuator_power" : "actuator_torque",
+                      fig ? "Peak joint power per stride against walking speed." : "Peak and RMS joint torque per stride against walking speed.");
+    }
+    for (int k = 0; k < ns; k++) {
+      gdi_free(buf[k]);
+      gdi_free((void*)s[k].label);
+    }
+  }
+  gdi_free(v);
+  return st;
+}
+
+/* an HTML table of a text table (at most max rows) */
+static void html_table(FILE* f, const textTable* t, int max) {
+  fputs("<div class=\"tw\"><table><thead><tr>", f);
+  for (size_t c = 0; c < t->ncols; c++) {
+    fputs("<th>", f);
+    html_text(f, cell(t, 0, c));
+    fputs("</th>", f);
+  }
+  fputs("</tr></thead><tbody>\n", f);
+  size_t rows = t->nrows - 1;
+  if (max > 0 && rows > (size_t)max) rows = (size_t)max;
+  for (size_t r = 1; r <= rows; r++) {
+    fputs("<tr>", f);
+    for (size_t c = 0; c < t->ncols; c++) {
+      const char* s = cell(t, r, c);
+      char* end;
+      double x = strtod(s, &end);
+      fputs("<td>", f);
+      if (end != s && *end == 0 && isfinite(x)) fprintf(f, "%.4g", x);
+      else html_text(f, s);
+      fputs("</td>", f);
+    }
+    fputs("</tr>\n", f);
+  }
+  fputs("</tbody></table></div>\n", f);
+  if (rows < t->nrows - 1) fprintf(f, "<p class=\"note\">%zu of %zu rows shown; all rows are in the CSV file.</p>\n", rows, t->nrows - 1);
+}
+
+/* flatten a JSON object into key/value table rows */
+static void json_rows(FILE* f, const cJSON* j, const char* prefix, int depth) {
+  for (const cJSON* c = j->child; c; c = c->next) {
+    char key[512];
+    if (prefix[0]) snprintf(key, sizeof key, "%s.%s", prefix, c->string ? c->string : "?");
+    else snprintf(key, sizeof key, "%s", c->string ? c->string : "?");
+    if (cJSON_IsObject(c) && depth < 4) {
+      json_rows(f, c, key, depth + 1);
+      continue;
+    }
+    fputs("<tr><th>", f);
+    html_text(f, key);
+    fputs("</th><td>", f);
+    if (cJSON_IsNumber(c)) fprintf(f, "%.5g", c->valuedouble);
+    else if (cJSON_IsString(c)) html_text(f, c->valuestring);
+    else if (cJSON_IsBool(c)) fputs(cJSON_IsTrue(c) ? "true" : "false", f);
+    else {
+      char* s = cJSON_PrintUnformatted(c);
+      if (s) {
+        if (strlen(s) > 400) strcpy(s + 397, "...");
+        html_text(f, s);
+        cJSON_free(s);
+      }
+    }
+    fputs("</td></tr>\n", f);
+  }
+}
+
+/* the value at a dotted path of a JSON object, or NULL */
+static const cJSON* json_at(const cJSON* j, const char* path) {
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", path);
+  for (char* tok = strtok(buf, "."); tok && j; tok = strtok(NULL, ".")) j = cJSON_GetObjectItemCaseSensitive(j, tok);
+  return j;
+}
+
+/* the figures a reader looks for first, when the summary has them */
+static void key_rows(FILE* f, const cJSON* sum) {
+  static const char* const keys[][2] = {
+    {"input", "input"},
+    {"model.source", "segment parameters"},
+    {"synthetic_truth.speed_m_s", "walking speed, truth (m/s)"},
+    {"synthetic_truth.stride_length_m", "stride length, truth (m)"},
+    {"gyroscope_check.stride_length_rmse_m", "stride length from gyroscopes, detected events, RMS error (m)"},
+    {"gyroscope_check.stride_length_rmse_true_events_m", "stride length from gyroscopes, exact events, RMS error (m)"},
+    {"gyroscope_check.velocity_rmse_m_s", "stride velocity from gyroscopes, RMS error (m/s)"},
+    {"gyroscope_check.heel_strike.mean_abs_error_ms", "heel strike from gyroscopes, mean |error| (ms)"},
+    {"gyroscope_check.toe_off.mean_abs_error_ms", "toe-off from gyroscopes, mean |error| (ms)"},
+    {"legs.right.knee.peak_torque_Nm", "right knee, peak torque in the actuator window (N·m)"},
+    {"legs.right.knee.peak_negative_power_W", "right knee, mean peak negative power (W)"},
+    {"legs.right.knee.peak_capacity_swing_pct", "right knee, peak % of strength capacity in swing"},
+    {"legs.right.hip.peak_torque_Nm", "right hip, peak torque in the actuator window (N·m)"},
+    {"legs.right.hip.peak_capacity_swing_pct", "right hip, peak % of strength capacity in swing"},
+    {"legs.left.knee.peak_torque_Nm", "left knee, peak torque in the actuator window (N·m)"},
+    {"legs.left.knee.peak_capacity_swing_pct", "left knee, peak % of strength capacity in swing"},
+    {"legs.left.hip.peak_capacity_swing_pct", "left hip, peak % of strength capacity in swing"},
+    {"validity", "validity"},
+  };
+  for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+    const cJSON* v = json_at(sum, keys[k][0]);
+    if (!v || !(cJSON_IsNumber(v) || cJSON_IsString(v))) continue;
+    fputs("<tr><th>", f);
+    html_text(f, keys[k][1]);
+    fputs("</th><td>", f);
+    if (cJSON_IsNumber(v)) fprintf(f, "%.4g", v->valuedouble);
+    else html_text(f, v->valuestring);
+    fputs("</td></tr>\n", f);
+  }
+}
+
+/* read a whole small file into a new string */
+static char* slurp(const char* path) {
+  FILE* f = fopen(path, "rb");
+  if (!f) return NULL;
+  fseek(f, 0, SEEK_END);
+  long n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char* s = n >= 0 && n < (1L << 26) ? gdi_malloc((size_t)n + 1) : NULL;
+  if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
+    gdi_free(s);
+    s = NULL;
+  }
+  if (s) s[n] = 0;
+  fclose(f);
+  return s;
+}
+
+gdStatus gd_report_html(const char* dir, const char* html_path, const gdReportOptions* opt,
+                        int* nfigures, char* err, size_t err_sz) {
+  GD_RETURN_IF(!dir || !html_path, GD_ERR_ARG, err, err_sz, "report: no results directory or output path");
+  if (!opt) opt = &gd_report_default_options;
+  GD_RETURN_IF(strcmp(opt->figure_ext, "png") && strcmp(opt->figure_ext, "svg") && strcmp(opt->figure_ext, "pdf"),
+               GD_ERR_ARG, err, err_sz, "report: figure format '%s' (expected png, svg or pdf)", opt->figure_ext);
+  struct stat sb;
+  GD_RETURN_IF(stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode), GD_ERR_IO, err, err_sz,
+               "%s: not a results directory (expected the output directory of gaitdyn analyze)", dir);
+
+  report* r = gdi_calloc(1, sizeof *r);
+  if (!r) return GD_ERR_NOMEM;
+  r->dir = dir;
+  r->opt = opt;
+  r->err = err;
+  r->err_sz = err_sz;
+
+  /* the results files; each is optional, at least one must be there */
+  char path[4096];
+  textTable cyc, ev, str, act;
+  int have_cyc, have_ev, have_str, have_act;
+  gdStatus st = GD_OK;
+  snprintf(path, sizeof path, "%s/cycle.csv", dir);
+  have_cyc = text_read(path, &cyc, err, err_sz);
+  snprintf(path, sizeof path, "%s/events.csv", dir);
+  have_ev = have_cyc >= 0 ? text_read(path, &ev, err, err_sz) : 0;
+  snprintf(path, sizeof path, "%s/strides.csv", dir);
+  have_str = have_cyc >= 0 && have_ev >= 0 ? text_read(path, &str, err, err_sz) : 0;
+  snprintf(path, sizeof path, "%s/actuator.csv", dir);
+  have_act = have_cyc >= 0 && have_ev >= 0 && have_str >= 0 ? text_read(path, &act, err, err_sz) : 0;
+  snprintf(path, sizeof path, "%s/summary.json", dir);
+  char* js = slurp(path);
+  cJSON* summary = js ? cJSON_Parse(js) : NULL;
+  if (have_cyc < 0 || have_ev < 0 || have_str < 0 || have_act < 0) st = GD_ERR_FORMAT;
+  else if (js && !summary) {
+    /* where cJSON stopped, as line:column */
+    const char* at = cJSON_GetErrorPtr();
+    long line = 1, col = 1;
+    for (const char* q = js; at && q < at && *q; q++) {
+      if (*q == '\n') line++, col = 1;
+      else col++;
+    }
+    st = gdi_errf(err, err_sz, GD_ERR_FORMAT, "%s:%ld:%ld: malformed JSON (expected the summary.json of gaitdyn analyze)",
+                  path, line, col);
+  }
+  else if (!have_cyc && !have_ev && !have_str && !have_act && !summary)
+    st = gdi_errf(err, err_sz, GD_ERR_NODATA, "%s: no results files (summary.json, cycle.csv, events.csv, strides.csv, actuator.csv)", dir);
+
+  /* figures */
+  if (st == GD_OK) {
+    snprintf(path, sizeof path, "%s/figures", dir);
+    if (mkdir(path, 0777) != 0 && errno != EEXIST)
+      st = gdi_errf(err, err_sz, GD_ERR_IO, "%s: cannot create the figures directory", path);
+  }
+  if (st == GD_OK && have_cyc > 0) st = cycle_figures(r, &cyc);
+  if (st == GD_OK && have_ev > 0) st = event_figure(r, &ev);
+  if (st == GD_OK && have_act > 0) st = actuator_figures(r, &act);
+
+  /* the page */
+  gdAtomicFile* af = NULL;
+  if (st == GD_OK) st = gd_atomic_open(&af, html_path, err, err_sz);
+  if (st == GD_OK) {
+    FILE* f = gd_atomic_stream(af);
+    const char* title = opt->title ? opt->title : "gaitdyn report";
+    fputs("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>", f);
+    html_text(f, title);
+    fputs("</title>\n<style>body{background:#fff;color:#111;font:15px/1.45 sans-serif;max-width:1100px;margin:2em auto;padding:0 1em}"
+          "h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.8em}"
+          "figure{margin:1.2em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{color:#444;font-size:.92em}"
+          "table{border-collapse:collapse;font-size:.88em}th,td{border:1px solid #ccc;padding:.2em .5em;text-align:right}"
+          "th{background:#f3f3f3}.kv th{text-align:left}.tw{overflow-x:auto}.note{color:#555;font-size:.9em}</style>\n</head><body>\n<h1>", f);
+    html_text(f, title);
+    fputs("</h1>\n", f);
+    if (summary) {
+      fputs("<h2>Key results</h2>\n<table class=\"kv\"><tbody>\n", f);
+      key_rows(f, summary);
+      fputs("</tbody></table>\n<details><summary>All summary values (summary.json)</summary>\n<table class=\"kv\"><tbody>\n", f);
+      json_rows(f, summary, "", 0);
+      fputs("</tbody></table></details>\n", f);
+    }
+    if (r->nfig) fputs("<h2>Figures</h2>\n", f);
+    for (int i = 0; i < r->nfig && st == GD_OK; i++) {
+      fprintf(f, "<figure id=\"fig%d\"><img alt=\"", i + 1);
+      html_text(f, r->fig[i].caption);
+      fputs("\" src=\"data:image/png;base64,", f);
+      if (!base64_file(f, r->fig[i].png)) st = gdi_errf(err, err_sz, GD_ERR_IO, "%s: cannot read the figure", r->fig[i].png);
+      fprintf(f, "\"><figcaption>Figure %d. ", i + 1);
+      html_text(f, r->fig[i].caption);
+      fputs("</figcaption></figure>\n", f);
+    }
+    if (have_str > 0) {
+      fputs("<h2>Strides</h2>\n", f);
+      html_table(f, &str, opt->max_table_rows);
+    }
+    if (have_act > 0) {
+      fputs("<h2>Actuator demand</h2>\n", f);
+      html_table(f, &act, opt->max_table_rows);
+    }
+    if (have_ev > 0) {
+      fputs("<h2>Events</h2>\n", f);
+      html_table(f, &ev, opt->max_table_rows);
+    }
+    fputs("<p class=\"note\">Made by gaitdyn " "from the results directory; units are in the column names (SI unless stated).</p>\n</body></html>\n", f);
+    if (st == GD_OK) st = gd_atomic_commit(af, err, err_sz);
+    else gd_atomic_abort(af);
+  }
+  if (nfigures) *nfigures = r->nfig;
+  if (have_cyc > 0) text_free(&cyc);
+  if (have_ev > 0) text_free(&ev);
+  if (have_str > 0) text_free(&str);
+  if (have_act > 0) text_free(&act);
+  cJSON_Delete(summary);
+  gdi_free(js);
+  gdi_free(r);
+  return st;
+}

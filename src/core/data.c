@@ -1,0 +1,12 @@
+/* SPDX-License-Identifier: MIT */
+/* gaitdyn: initialisation of the per-run data of the leg (include/gaitdyn/dynamics.h). */
+#include <string.h>
+
+#include "gaitdyn/core/dynamics.h"
+
+/* reset the data to a hanging, resting leg with the valve fully open */
+void gd_data_init(gdData* d) {
+  memset(d, 0, sizeof *d);
+  d->valve = 1.0;
+  for (int i = 0; i < GD_NWARNING; i++) d->warning[i].last_index = -1;
+}

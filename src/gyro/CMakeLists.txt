@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# gyro: gyroscope gait analysis on top of core (GSL for the axis eigenvectors)
+gd_layer(gyro SOURCES
+  anchor_acc.c
+  events.c
+  filter_zerolag.c
+  gait.c
+  imu.c
+  spatial.c
+  synth.c
+  temporal.c
+  virtual_imu.c
+  zupt.c
+  DEPS PkgConfig::GSL)

@@ -1,0 +1,342 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* gaitdyn: gait events from the sagittal shank rate — offline filtered-peak
+ * detector (Salarian et al. 2004 rules with Greene et al. 2010 adaptive
+ * thresholds; analysis layer, scratch through gdi_malloc) and stride
+ * assembly. The streaming detector lives in events_stream.c (core layer). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/core/filter.h"
+#include "events_internal.h"
+#include "core/internal.h"
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+/* the rules both sensor kinds share (sources in events.h) */
+#define EVENT_RULES                                                                            \
+  .ms_lowpass_hz = 5.0, .ev_lowpass_hz = 30.0, .ms_min_rate = 50.0 * DEG, .ms_adapt = 0.8,     \
+  .ms_min_interval = 0.5, .ms_min_drop = 0.6, .hs_window = 1.5, .hs_min_delay = 0.05,          \
+  .to_window = 1.5, .to_max_rate = -20.0 * DEG, .to_refine = 0.0, .to_zero_crossing = 0,       \
+  .valley_prominence = 0.35, .min_swing = 0.1, .max_swing = 1.5
+
+/* shank: HS at the valley after mid-swing */
+const gdEventSettings gd_events_default_settings = {EVENT_RULES, .hs_zero_crossing = 0};
+
+/* foot: HS at the downward zero crossing before the foot-slap valley */
+const gdEventSettings gd_events_foot_settings = {EVENT_RULES, .hs_zero_crossing = 1};
+
+const char* gd_events_type_str(gdEventType t) {
+  switch (t) {
+    case GD_EVENT_HS: return "HS";
+    case GD_EVENT_TO: return "TO";
+    case GD_EVENT_MS: return "MS";
+  }
+  return "?";
+}
+
+size_t gd_events_capacity(size_t n, double rate_hz, const gdEventSettings* s) {
+  if (!s) s = &gd_events_default_settings;
+  double iv = s->ms_min_interval > 0 ? s->ms_min_interval : 1.0 / rate_hz;
+  return 3 * ((size_t)((double)n / (rate_hz * iv)) + 1) + 3;
+}
+
+/* ======================================================================== */
+/* helpers */
+
+/* sub-sample offset of an extremum at i from a parabola through i−1, i, i+1 */
+static double parabola(const double* y, size_t n, size_t i) {
+  if (i == 0 || i + 1 >= n) return 0.0;
+  double a = y[i - 1], b = y[i], c = y[i + 1];
+  double den = a - 2.0 * b + c;
+  if (fabs(den) < 1e-300) return 0.0;
+  double d = 0.5 * (a - c) / den;
+  return d > 0.5 ? 0.5 : d < -0.5 ? -0.5 : d;
+}
+
+static int is_valley(const double* y, size_t n, size_t i) {
+  if (i == 0 || i + 1 >= n) return 0;
+  return y[i] <= y[i - 1] && y[i] < y[i + 1];
+}
+
+/* rise of y above the valley at i towards direction dir (+1/−1) before the
+ * signal goes below y[i] or leaves [lo, hi] */
+static double valley_rise(const double* y, size_t i, int dir, size_t lo, size_t hi) {
+  double top = y[i];
+  for (long j = (long)i + dir; j >= (long)lo && j <= (long)hi; j += dir) {
+    if (y[j] < y[i]) break;
+    if (y[j] > top) top = y[j];
+  }
+  return top - y[i];
+}
+
+static int cmp_event(const void* a, const void* b) {
+  const gdEvent* x = a;
+  const gdEvent* y = b;
+  if (x->time < y->time) return -1;
+  if (x->time > y->time) return 1;
+  return (x->type > y->type) - (x->type < y->type);
+}
+
+void gd_events_sort(gdEvent* ev, size_t n) {
+  if (ev && n > 1) qsort(ev, n, sizeof *ev, cmp_event);
+}
+
+/* ======================================================================== */
+/* offline detector */
+
+/* candidate MS: local maxima above thr, greedy suppression within min_gap
+ * samples (the larger peak wins, Salarian 2004) */
+static size_t find_ms(long* ms, const double* y, size_t n, double thr, size_t min_gap,
+                      size_t drop_win, double drop) {
+  size_t m = 0;
+  for (size_t i = 1; i + 1 < n; i++) {
+    if (!(y[i] > thr && y[i] >= y[i - 1] && y[i] > y[i + 1])) continue;
+    /* Greene th1: the rate must have been well below the peak before it */
+    size_t lo = i > drop_win ? i - drop_win : 0;
+    double mn = y[i];
+    for (size_t j = lo; j < i; j++)
+      if (y[j] < mn) mn = y[j];
+    if (y[i] - mn < drop * y[i]) continue;
+    /* suppression against the last kept peak */
+    if (m > 0 && i - (size_t)ms[m - 1] < min_gap) {
+      if (y[i] > y[ms[m - 1]]) ms[m - 1] = (long)i;
+      continue;
+    }
+    ms[m++] = (long)i;
+  }
+  return m;
+}
+
+gdStatus gd_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w, size_t n,
+                          double t0, double rate_hz, int side, const gdEventSettings* s) {
+  return gdi_events_detect(ev, cap, nev, w, n, t0, rate_hz, side, s, NULL, NULL, 0);
+}
+
+gdStatus gdi_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w, size_t n,
+                           double t0, double rate_hz, int side, const gdEventSettings* s,
+                           double* scratch, double* scratch_l, size_t scratch_l_len) {
+  if (!nev || !w || !(rate_hz > 0) || (!ev && cap)) return GD_ERR_ARG;
+  if (!s) s = &gd_events_default_settings;
+  *nev = 0;
+  if (n < 8) return GD_ERR_NODATA;
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(w[i])) return GD_ERR_NONFINITE;
+
+  /* the MS search runs on a block-averaged copy at ~25 Hz (a 5 Hz
+   * low-pass needs no more; 4-8× fewer filter steps); each MS is then put
+   * on the peak of the lightly filtered full-rate signal */
+  size_t kd = rate_hz >= 50.0 ? (size_t)(rate_hz / 25.0) : 1;
+  size_t nl = n / kd;
+  double rate_l = rate_hz / (double)kd;
+  int lend = scratch_l && scratch_l_len >= nl + 1;
+  double* own_wl = lend ? NULL : gdi_malloc((nl + 1) * sizeof(double));
+  double* wl = lend ? scratch_l : own_wl;
+  double* we = scratch ? scratch : gdi_malloc(n * sizeof *we);
+  long* ms = gdi_malloc((nl / 2 + 2) * sizeof *ms);
+  gdStatus st = GD_OK;
+  if (!wl || !we || !ms) {
+    st = GD_ERR_NOMEM;
+    goto done;
+  }
+  if (nl < 4) {
+    st = GD_ERR_NODATA;
+    goto done;
+  }
+  for (size_t j = 0; j < nl; j++) {
+    double a = 0;
+    for (size_t i = j * kd; i < (j + 1) * kd; i++) a += w[i];
+    wl[j] = a / (double)kd;
+  }
+
+  /* smooth rate for MS (Greene 2010: zero-lag 5 Hz) */
+  if (s->ms_lowpass_hz > 0 && s->ms_lowpass_hz < 0.45 * rate_l)
+    st = gd_filter_zerolag(wl, wl, nl, GD_LOWPASS, 2, s->ms_lowpass_hz, rate_l);
+  if (st != GD_OK) goto done;
+
+  /* lightly filtered rate for HS/TO (Salarian 2004: 30 Hz low-pass) */
+  if (s->ev_lowpass_hz > 0 && s->ev_lowpass_hz < 0.45 * rate_hz)
+    st = gd_filter_zerolag(we, w, n, GD_LOWPASS, 2, s->ev_lowpass_hz, rate_hz);
+  else
+    memcpy(we, w, n * sizeof *we);
+  if (st != GD_OK) goto done;
+
+  /* adaptive MS threshold: Greene th2 = 0.8·mean(ω | ω > mean ω) */
+  double mean = 0;
+  for (size_t j = 0; j < nl; j++) mean += wl[j] / (double)nl;
+  double thr = s->ms_min_rate;
+  if (s->ms_adapt > 0) {
+    double acc = 0;
+    size_t c = 0;
+    for (size_t j = 0; j < nl; j++)
+      if (wl[j] > mean) acc += wl[j], c++;
+    if (c > 0 && s->ms_adapt * acc / (double)c > thr) thr = s->ms_adapt * acc / (double)c;
+  }
+
+  size_t min_gap = (size_t)lround(s->ms_min_interval * rate_l);
+  size_t drop_win = (size_t)lround(s->to_window * rate_l);
+  size_t nms = find_ms(ms, wl, nl, thr, min_gap > 0 ? min_gap : 1, drop_win, s->ms_min_drop);
+  if (nms == 0) {
+    st = GD_ERR_NODATA;
+    goto done;
+  }
+
+  /* back to full rate: the peak of the lightly filtered rate in the block
+   * and its neighbours */
+  for (size_t m = 0; m < nms; m++) {
+    size_t c = (size_t)ms[m] * kd;
+    size_t a = c >= kd ? c - kd : 0, b = c + 2 * kd < n ? c + 2 * kd : n;
+    size_t best = a;
+    for (size_t i = a; i < b; i++)
+      if (we[i] > we[best]) best = i;
+    ms[m] = (long)best;
+  }
+
+  /* events of each MS: TO before, HS after */
+  size_t k = 0;
+  size_t hs_lo = 0; /* TO must come after the previous HS */
+  size_t hs_delay = (size_t)lround(s->hs_min_delay * rate_hz);
+  size_t hs_win = (size_t)lround(s->hs_window * rate_hz);
+  size_t to_win = (size_t)lround(s->to_window * rate_hz);
+  double prom = s->valley_prominence;
+
+  for (size_t m = 0; m < nms; m++) {
+    /* search windows bounded by the neighbouring MS */
+    size_t im = (size_t)ms[m];
+    size_t next_ms = m + 1 < nms ? (size_t)ms[m + 1] : n - 1;
+    size_t prev_ms = m > 0 ? (size_t)ms[m - 1] : 0;
+
+    /* TO: last qualifying valley before MS (Salarian: minimum < −20 deg/s) */
+    long ito = -1;
+    size_t lo = im > to_win ? im - to_win : 0;
+    if (lo < hs_lo) lo = hs_lo;
+    if (lo < prev_ms) lo = prev_ms;
+    for (size_t i = im; i-- > lo + 1;) {
+      if (!is_valley(we, n, i) || !(we[i] < s->to_max_rate)) continue;
+      if (valley_rise(we, i, +1, lo, im) < prom) continue;
+      if (valley_rise(we, i, -1, lo, im) < prom && i > lo + 1) continue;
+      ito = (long)i;
+      break;
+    }
+
+    /* TO refinement: the toe-release dip on the rising edge (last local
+     * minimum while the rate is still negative, within to_refine) */
+    if (ito >= 0 && s->to_refine > 0) {
+      size_t end = (size_t)ito + (size_t)lround(s->to_refine * rate_hz);
+      if (end > im) end = im;
+      for (size_t i = (size_t)ito + 1; i < end && we[i] < 0; i++)
+        if (is_valley(we, n, i)) ito = (long)i;
+    }
+
+    /* HS: first valley after MS below the mean rate (Greene th5), prominent */
+    long ihs = -1;
+    size_t hi = im + hs_win < next_ms ? im + hs_win : next_ms;
+    if (hi > n - 1) hi = n - 1;
+    for (size_t i = im + (hs_delay > 0 ? hs_delay : 1); i < hi; i++) {
+      if (!is_valley(we, n, i) || !(we[i] < mean)) continue;
+      if (valley_rise(we, i, +1, im, hi) < prom && i + 1 < hi) continue;
+      ihs = (long)i;
+      break;
+    }
+
+    /* foot sensors: contact ends where the pitch rate climbs through zero */
+    double to_zc = NAN;
+    if (ito >= 0 && s->to_zero_crossing) {
+      for (size_t i = (size_t)ito; i < im; i++)
+        if (we[i] < 0 && we[i + 1] >= 0) {
+          to_zc = (double)i + we[i] / (we[i] - we[i + 1]);
+          ito = lround(to_zc); /* the nearest sample (the crossing may round onto i + 1) */
+          break;
+        }
+    }
+
+    double hs_zc = NAN;
+    if (ihs >= 0 && s->hs_zero_crossing) {
+      for (size_t i = (size_t)ihs; i-- > im;)
+        if (we[i] >= 0 && we[i + 1] < 0) {
+          hs_zc = (double)i + we[i] / (we[i] - we[i + 1]);
+          ihs = lround(hs_zc);
+          break;
+        }
+    }
+
+    /* plausible swing duration (Aminian/Kiernan pairing rule) */
+    if (ito >= 0 && ihs >= 0) {
+      double sw = (double)(ihs - ito) / rate_hz;
+      if (sw < s->min_swing || sw > s->max_swing) ito = -1;
+    }
+
+    /* emit in time order: TO, MS, HS */
+    long idx[3] = {ito, (long)im, ihs};
+    const double* src[3] = {we, we, we};
+    gdEventType ty[3] = {GD_EVENT_TO, GD_EVENT_MS, GD_EVENT_HS};
+    for (int e = 0; e < 3; e++) {
+      if (idx[e] < 0) continue;
+      if (k >= cap) {
+        k++;
+        continue;
+      }
+      double frac = parabola(src[e], n, (size_t)idx[e]);
+      if (e == 0 && isfinite(to_zc)) frac = to_zc - (double)idx[e];
+      if (e == 2 && isfinite(hs_zc)) frac = hs_zc - (double)idx[e];
+      ev[k].time = t0 + ((double)idx[e] + frac) / rate_hz;
+      ev[k].index = idx[e];
+      ev[k].type = ty[e];
+      ev[k].side = side;
+      k++;
+    }
+    if (ihs >= 0) hs_lo = (size_t)ihs + 1;
+  }
+  *nev = k;
+  if (k > cap) st = GD_ERR_WORKSPACE;
+
+done:
+  gdi_free(own_wl);
+  if (we != scratch) gdi_free(we);
+  gdi_free(ms);
+  return st;
+}
+
+/* ======================================================================== */
+/* strides */
+
+gdStatus gd_events_strides(gdStride* st, size_t cap, size_t* nst, const gdEvent* ev, size_t nev,
+                           int side, double max_stride_s) {
+  if (!nst || (!ev && nev) || (!st && cap)) return GD_ERR_ARG;
+  *nst = 0;
+  size_t k = 0;
+  long hs = -1; /* position in ev of the open HS */
+  long to = -1, ms = -1;
+  int bad = 0;  /* the open stride has a repeated TO or MS, or MS before TO */
+  for (size_t i = 0; i < nev; i++) {
+    if (ev[i].side != side) continue;
+    if (ev[i].type == GD_EVENT_TO) {
+      if (hs >= 0 && to < 0 && ms < 0) to = (long)i;
+      else bad = 1;
+    } else if (ev[i].type == GD_EVENT_MS) {
+      if (hs >= 0 && to >= 0 && ms < 0) ms = (long)i;
+      else bad = 1;
+    } else {
+      /* a heel strike closes the open stride when it is complete */
+      if (hs >= 0 && to >= 0 && ms >= 0 && !bad) {
+        double T = ev[i].time - ev[hs].time;
+        if (max_stride_s <= 0 || T <= max_stride_s) {
+          if (k < cap) {
+            gdStride* s = &st[k];
+            s->side = side;
+            s->hs = ev[hs].index, s->to = ev[to].index, s->ms = ev[ms].index, s->next_hs = ev[i].index;
+            s->hs_time = ev[hs].time, s->to_time = ev[to].time, s->ms_time = ev[ms].time;
+            s->next_hs_time = ev[i].time;
+            s->bout = 0;
+            s->flags = 0;
+          }
+          k++;
+        }
+      }
+      hs = (long)i, to = -1, ms = -1, bad = 0;
+    }
+  }
+  *nst = k < cap ? k : cap;
+  return k > cap ? GD_ERR_WORKSPACE : GD_OK;
+}

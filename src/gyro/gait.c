@@ -1,0 +1,392 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* gaitdyn: gyroscope gait pipeline of one recording (analysis layer):
+ * axes, signs, bias, events, strides, bouts, turns, temporal parameters. */
+#include "gaitdyn/gyro/gait.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "events_internal.h"
+#include "imu_internal.h"
+#include "core/internal.h"
+
+const gdGaitSettings gd_gait_default_settings = {
+    .imu = NULL,
+    .events = NULL,
+    .temporal = NULL,
+    .hinge = 1,
+    .hinge_max_samples = 6000,
+};
+
+void gd_gait_free(gdGaitResult* r) {
+  if (!r) return;
+  for (int a = 0; a < 2; a++)
+    for (int b = 0; b < GD_NSEG; b++) gdi_free(r->w[a][b]);
+  gdi_free(r->ev);
+  gdi_free(r->st);
+  gdi_free(r->tp);
+  gdi_free(r->net_rot);
+  memset(r, 0, sizeof *r);
+}
+
+/* block average of xyz[3n] by k into out[3·(n/k)] */
+static size_t block_average(double* out, const double* xyz, size_t n, size_t k) {
+  size_t m = n / k;
+  for (size_t j = 0; j < m; j++)
+    for (int a = 0; a < 3; a++) {
+      double s = 0;
+      for (size_t i = j * k; i < (j + 1) * k; i++) s += xyz[3 * i + a];
+      out[3 * j + a] = s / (double)k;
+    }
+  return m;
+}
+
+/* block average to ~20 Hz for the axis estimates; a long recording is
+ * represented by at most GD_AXIS_CHUNKS chunks of 5 min spread over it
+ * (the axis is a property of the mounting, not of the time) */
+#define AXIS_RATE 20.0
+#define AXIS_CHUNK_S 300.0
+#define AXIS_CHUNKS 12
+static size_t decimate(double* out, const double* xyz, size_t n, size_t k, double rate_d) {
+  size_t nd = n / k, clen = (size_t)(AXIS_CHUNK_S * rate_d);
+  if (nd <= (size_t)AXIS_CHUNKS * clen) return block_average(out, xyz, n, k);
+  size_t gap = nd / AXIS_CHUNKS, m = 0;
+  for (size_t c = 0; c < AXIS_CHUNKS; c++)
+    m += block_average(out + 3 * m, xyz + 3 * (c * gap * k), clen * k, k);
+  return m;
+}
+
+/* detect events of one leg on its projected shank rate; append to ev.
+ * scratch: n doubles the detector may overwrite, scratch_l scratch_l_len more */
+static gdStatus leg_events(gdEvent** ev, size_t* nev, size_t* cap, const double* w, size_t n,
+                           double t0, double rate, int side, const gdEventSettings* es,
+                           double* scratch, double* scratch_l, size_t scratch_l_len) {
+  size_t need = gd_events_capacity(n, rate, es);
+  if (*nev + need > *cap) {
+    size_t nc = *nev + need;
+    gdEvent* p = gdi_realloc(*ev, nc * sizeof *p);
+    if (!p) return GD_ERR_NOMEM;
+    *ev = p;
+    *cap = nc;
+  }
+  size_t k = 0;
+  gdStatus st = gdi_events_detect(*ev + *nev, *cap - *nev, &k, w, n, t0, rate, side, es, scratch, scratch_l,
+                                  scratch_l_len);
+  if (st == GD_OK) *nev += k;
+  return st;
+}
+
+/* the events of both legs in time order: each leg's detection comes in
+ * time order, so the two runs are merged (O(n); on equal keys the left leg
+ * first, as the stable gd_events_sort puts them); a run out of order falls
+ * back to the sort. The merged array is exactly sized. */
+static int run_sorted(const gdEvent* a, size_t n) {
+  for (size_t i = 1; i < n; i++)
+    if (a[i].time < a[i - 1].time || (a[i].time == a[i - 1].time && a[i].type < a[i - 1].type)) return 0;
+  return 1;
+}
+
+static gdStatus sort_events(gdEvent** ev, size_t nev, size_t nl) {
+  gdEvent* a = *ev;
+  if (!run_sorted(a, nl) || !run_sorted(a + nl, nev - nl)) {
+    gd_events_sort(a, nev);
+    return GD_OK;
+  }
+  gdEvent* m = gdi_malloc(nev * sizeof *m);
+  if (!m) return GD_ERR_NOMEM;
+  size_t i = 0, j = nl, k = 0;
+  while (i < nl && j < nev) {
+    /* right first only when strictly earlier (time, then type) */
+    int right = a[j].time < a[i].time || (a[j].time == a[i].time && a[j].type < a[i].type);
+    m[k++] = right ? a[j++] : a[i++];
+  }
+  while (i < nl) m[k++] = a[i++];
+  while (j < nev) m[k++] = a[j++];
+  gdi_free(a);
+  *ev = m;
+  return GD_OK;
+}
+
+/* the sensor a leg's events come from: the foot when there is one (its
+ * contact events are sharper, docs/gyro.md §3.2), else the shank; -1 none */
+static int event_segment(const gdGaitInput* in, int side) {
+  if (in->gyro[side][GD_FOOT]) return GD_FOOT;
+  if (in->gyro[side][GD_SHANK]) return GD_SHANK;
+  return -1;
+}
+
+/* |a·b| > cos 45° */
+static int within_45(const double* a, const double* b) {
+  return fabs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) > 0.7071;
+}
+
+gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSettings* s) {
+  if (!r || !in) return GD_ERR_ARG;
+  memset(r, 0, sizeof *r);
+  if (!s) s = &gd_gait_default_settings;
+  const gdImuSettings* is = s->imu ? s->imu : &gd_imu_default_settings;
+  const gdEventSettings* es_shank = s->events ? s->events : &gd_events_default_settings;
+  const gdEventSettings* es_foot = s->foot_events ? s->foot_events : &gd_events_foot_settings;
+  const gdTemporalSettings* ts = s->temporal ? s->temporal : &gd_temporal_default_settings;
+  size_t n = in->n;
+  double rate = in->rate_hz;
+  if (!(rate > 0) || (double)n < 2.0 * rate) return GD_ERR_ARG;
+  if (event_segment(in, GD_LEFT) < 0 && event_segment(in, GD_RIGHT) < 0) return GD_ERR_ARG;
+  r->n = n, r->t0 = in->t0, r->rate_hz = rate;
+  /* still-window bias of the sensors of legs with a shank or a foot, and
+   * the check that every input is finite, in one pass over each recording
+   * (NaN and Inf survive a sum of x·0: Inf − Inf is NaN) */
+  gdStatus bias_err = GD_OK;
+  int finite_all = 1;
+  for (int side = 0; side < 2; side++)
+    for (int g = 0; g < GD_NSEG; g++) {
+      const double* x = in->gyro[side][g];
+      if (!x) continue;
+      int fin = 0, checked = 0;
+      if (event_segment(in, side) >= 0) {
+        gdGaitSensor* G = &r->sensor[side][g];
+        gdStatus b = gdi_imu_bias_stationary(G->bias, &G->n_still, &fin, x, n, rate, is);
+        if (b == GD_OK) G->bias_method = GD_BIAS_STATIONARY;
+        if (b == GD_OK || b == GD_ERR_NODATA) checked = 1;
+        else if (bias_err == GD_OK) bias_err = b; /* the pass did not run */
+      }
+      if (!checked) {
+        double acc = 0;
+        for (size_t i = 0; i < 3 * n; i++) acc += x[i] * 0.0;
+        fin = isfinite(acc);
+      }
+      if (!fin) finite_all = 0;
+    }
+  if (!finite_all || bias_err != GD_OK) {
+    memset(r, 0, sizeof *r);
+    return finite_all ? bias_err : GD_ERR_NONFINITE;
+  }
+
+  gdStatus st = GD_OK;
+  size_t k = rate > 2 * AXIS_RATE ? (size_t)(rate / AXIS_RATE) : 1; /* block size to ~20 Hz */
+  /* the blocks drop up to k − 1 samples at the end: a recording just over
+   * the 2 s minimum would give the axis estimate (gd_imu_axis_pca, 2 s too)
+   * less than 2 s; it is then estimated at the full rate */
+  if ((double)(n / k) < 2.0 * (rate / (double)k)) k = 1;
+  double rate_d = rate / (double)k;
+  size_t nd = n / k, nd_all = nd;
+  double* dec[2] = {gdi_malloc(3 * (nd + 1) * sizeof(double)), gdi_malloc(3 * (nd + 1) * sizeof(double))};
+  double* tmp = gdi_malloc((nd + 1) * sizeof(double));
+  double* scratch = NULL; /* n doubles for the detector when a leg has no thigh buffer to lend */
+  size_t cap = 0, nev_left = 0;
+  if (!dec[0] || !dec[1] || !tmp) {
+    st = GD_ERR_NOMEM;
+    goto fail;
+  }
+  /* room for the events of every leg with an event sensor at once (no
+   * growth and copy between the legs) */
+  for (int side = 0; side < 2; side++) {
+    int e = event_segment(in, side);
+    if (e >= 0) cap += gd_events_capacity(n, rate, e == GD_FOOT ? es_foot : es_shank);
+  }
+  r->ev = gdi_malloc(cap * sizeof *r->ev);
+  if (!r->ev) {
+    st = GD_ERR_NOMEM;
+    goto fail;
+  }
+
+  for (int side = 0; side < 2; side++) {
+    const double* th = in->gyro[side][GD_THIGH];
+    const double* sh = in->gyro[side][GD_SHANK];
+    const double* ft = in->gyro[side][GD_FOOT];
+    gdGaitSensor* S = &r->sensor[side][GD_SHANK];
+    gdGaitSensor* T = &r->sensor[side][GD_THIGH];
+    gdGaitSensor* F = &r->sensor[side][GD_FOOT];
+    int eseg = event_segment(in, side);
+    r->event_segment[side] = eseg < 0 ? 0 : eseg;
+    if (!sh) th = NULL; /* a thigh without its shank gives nothing (its sign needs the shank) */
+    S->present = sh != NULL, T->present = th != NULL, F->present = ft != NULL;
+    if (eseg < 0) continue; /* no events on this leg */
+    gdGaitSensor* E = &r->sensor[side][eseg];
+    const double* ex = in->gyro[side][eseg];
+    const gdEventSettings* es = eseg == GD_FOOT ? es_foot : es_shank;
+
+    /* 1. axes */
+    if (in->axis_given) {
+      for (int g = 0; g < GD_NSEG; g++) {
+        gdGaitSensor* G = &r->sensor[side][g];
+        memcpy(G->axis.axis, in->axis, sizeof in->axis);
+        G->axis.method = GD_AXIS_GIVEN, G->axis.sign_method = GD_SIGN_GIVEN, G->axis.explained = NAN;
+      }
+    } else {
+      if (sh) {
+        nd = decimate(dec[1], sh, n, k, rate_d);
+        st = gd_imu_axis_pca(&S->axis, dec[1], nd, rate_d, is);
+        if (st != GD_OK) goto fail;
+        st = gd_imu_axis_sign_shank(&S->axis, dec[1], nd, rate_d, &S->sign_score);
+        if (st != GD_OK) goto fail;
+      }
+      if (th) {
+        decimate(dec[0], th, n, k, rate_d);
+        st = gd_imu_axis_pca(&T->axis, dec[0], nd, rate_d, is);
+        if (st != GD_OK) goto fail;
+        gd_imu_project(tmp, dec[1], nd, S->axis.axis, NULL);
+        st = gd_imu_axis_sign_partner(&T->axis, dec[0], tmp, nd, &T->sign_score);
+        if (st != GD_OK) goto fail;
+        /* knee hinge on a spread subset of the decimated samples */
+        if (s->hinge && in->naxes[side][GD_THIGH] == 3 && in->naxes[side][GD_SHANK] == 3) {
+          size_t step = nd > s->hinge_max_samples && s->hinge_max_samples > 0 ? nd / s->hinge_max_samples : 1;
+          size_t m = 0;
+          for (size_t j = 0; j < nd; j += step, m++)
+            for (int a = 0; a < 3; a++) dec[0][3 * m + a] = dec[0][3 * j + a], dec[1][3 * m + a] = dec[1][3 * j + a];
+          gdImuAxis a0 = T->axis, a1 = S->axis;
+          /* keep the hinge axes unless they jump more than 45° from the
+           * principal directions (a failed fit, or no hinge-like motion) */
+          if (gd_imu_axis_hinge(&a0, &a1, dec[0], dec[1], m, is) == GD_OK && within_45(a0.axis, T->axis.axis) &&
+              within_45(a1.axis, S->axis.axis)) {
+            a0.sign_method = T->axis.sign_method, a1.sign_method = S->axis.sign_method;
+            T->axis = a0, S->axis = a1;
+          }
+        }
+      }
+      if (ft) {
+        /* the foot: signed by its shank when the leg has one, else by its own rule */
+        nd = decimate(dec[0], ft, n, k, rate_d);
+        st = gd_imu_axis_pca(&F->axis, dec[0], nd, rate_d, is);
+        if (st != GD_OK) goto fail;
+        if (sh) {
+          decimate(dec[1], sh, n, k, rate_d); /* the hinge may have thinned it */
+          gd_imu_project(tmp, dec[1], nd, S->axis.axis, NULL);
+          st = gd_imu_axis_sign_partner(&F->axis, dec[0], tmp, nd, &F->sign_score);
+        } else {
+          st = gd_imu_axis_sign_foot(&F->axis, dec[0], nd, rate_d, &F->sign_score);
+        }
+        if (st != GD_OK) goto fail;
+      }
+    }
+
+    /* 2. rate buffers (the still-window bias is known) */
+    for (int g = 0; g < GD_NSEG; g++) {
+      if (!r->sensor[side][g].present) continue;
+      r->w[side][g] = gdi_malloc(n * sizeof(double));
+      if (!r->w[side][g]) {
+        st = GD_ERR_NOMEM;
+        goto fail;
+      }
+    }
+    double still = (double)E->n_still / rate;
+    if (still > r->still_s) r->still_s = still;
+
+    /* the detector's scratch: the thigh's rate buffer before the thigh is
+     * projected into it, else one buffer shared by the legs */
+    double* ws = r->w[side][GD_THIGH];
+    if (!ws) {
+      if (!scratch) scratch = gdi_malloc(n * sizeof(double));
+      if (!scratch) {
+        st = GD_ERR_NOMEM;
+        goto fail;
+      }
+      ws = scratch;
+    }
+
+    /* 3. without still windows: first detection, then the mean over whole strides */
+    int need_periodic = 0;
+    for (int g = 0; g < GD_NSEG; g++)
+      need_periodic |= r->sensor[side][g].present && r->sensor[side][g].bias_method != GD_BIAS_STATIONARY;
+    if (need_periodic) {
+      gd_imu_project(r->w[side][eseg], ex, n, E->axis.axis, E->bias);
+      size_t n0 = r->nev;
+      gdStatus e = leg_events(&r->ev, &r->nev, &cap, r->w[side][eseg], n, in->t0, rate, side, es, ws, dec[0],
+                              3 * (nd_all + 1));
+      if (e != GD_OK && e != GD_ERR_NODATA) {
+        st = e;
+        goto fail;
+      }
+      /* MS to next MS ranges of plausible strides */
+      size_t nr = 0;
+      long* i0 = gdi_malloc((r->nev - n0 + 1) * sizeof(long));
+      long* i1 = gdi_malloc((r->nev - n0 + 1) * sizeof(long));
+      if (!i0 || !i1) {
+        gdi_free(i0), gdi_free(i1);
+        st = GD_ERR_NOMEM;
+        goto fail;
+      }
+      long last = -1;
+      for (size_t j = n0; j < r->nev; j++) {
+        if (r->ev[j].type != GD_EVENT_MS) continue;
+        if (last >= 0 && (double)(r->ev[j].index - last) / rate <= ts->max_stride_time)
+          i0[nr] = last, i1[nr] = r->ev[j].index, nr++;
+        last = r->ev[j].index;
+      }
+      for (int g = 0; g < GD_NSEG; g++) {
+        const double* x = in->gyro[side][g];
+        gdGaitSensor* G = &r->sensor[side][g];
+        if (!G->present || G->bias_method == GD_BIAS_STATIONARY) continue;
+        if (gd_imu_bias_periodic(G->bias, x, i0, i1, nr) == GD_OK) G->bias_method = GD_BIAS_PERIODIC;
+        else if (gd_imu_bias_median(G->bias, x, n) == GD_OK) G->bias_method = GD_BIAS_MEDIAN;
+      }
+      gdi_free(i0), gdi_free(i1);
+      r->nev = n0; /* detect again with the bias removed */
+    }
+
+    /* 4. sagittal rates and events (the event sensor first: the thigh's
+     * buffer is the detector's scratch until the thigh is projected into it) */
+    gd_imu_project(r->w[side][eseg], ex, n, E->axis.axis, E->bias);
+    gdStatus e = leg_events(&r->ev, &r->nev, &cap, r->w[side][eseg], n, in->t0, rate, side, es, ws, dec[0],
+                            3 * (nd_all + 1));
+    if (e != GD_OK && e != GD_ERR_NODATA) {
+      st = e;
+      goto fail;
+    }
+    if (side == GD_LEFT) nev_left = r->nev;
+    if (sh && eseg != GD_SHANK) gd_imu_project(r->w[side][GD_SHANK], sh, n, S->axis.axis, S->bias);
+    if (th) gd_imu_project(r->w[side][GD_THIGH], th, n, T->axis.axis, T->bias);
+  }
+
+  if (r->nev == 0) {
+    st = GD_ERR_NODATA;
+    goto fail;
+  }
+  st = sort_events(&r->ev, r->nev, nev_left);
+  if (st != GD_OK) goto fail;
+
+  /* strides of each leg */
+  r->st = gdi_malloc((r->nev + 1) * sizeof *r->st);
+  if (!r->st) {
+    st = GD_ERR_NOMEM;
+    goto fail;
+  }
+  for (int side = 0; side < 2; side++) {
+    size_t m = 0;
+    st = gd_events_strides(r->st + r->nst, r->nev + 1 - r->nst, &m, r->ev, r->nev, side,
+                           ts->max_stride_time);
+    if (st != GD_OK) goto fail;
+    r->nst += m;
+  }
+
+  /* bouts, turns, temporal parameters */
+  st = gd_temporal_bouts(r->st, r->nst, ts, &r->nbout);
+  if (st != GD_OK) goto fail;
+  r->net_rot = gdi_malloc((r->nst + 1) * sizeof(double));
+  r->tp = gdi_malloc((r->nst + 1) * sizeof *r->tp);
+  if (!r->net_rot || !r->tp) {
+    st = GD_ERR_NOMEM;
+    goto fail;
+  }
+  for (size_t j = 0; j < r->nst; j++) {
+    int side = r->st[j].side;
+    r->net_rot[j] = NAN;
+    /* the heading change about the shank's (else the foot's) non-sagittal axes */
+    int g = in->naxes[side][GD_SHANK] == 3 ? GD_SHANK : in->naxes[side][GD_FOOT] == 3 ? GD_FOOT : -1;
+    if (g < 0) continue;
+    st = gd_temporal_turns(&r->st[j], 1, in->gyro[side][g], n, r->sensor[side][g].axis.axis,
+                           r->sensor[side][g].bias, rate, ts, &r->net_rot[j]);
+    if (st != GD_OK) goto fail;
+    if (r->st[j].flags & GD_STRIDE_TURN) r->n_turn++;
+  }
+  st = gd_temporal_compute(r->tp, r->st, r->nst, r->ev, r->nev);
+  if (st != GD_OK) goto fail;
+
+  gdi_free(dec[0]), gdi_free(dec[1]), gdi_free(tmp), gdi_free(scratch);
+  return GD_OK;
+
+fail:
+  gdi_free(dec[0]), gdi_free(dec[1]), gdi_free(tmp), gdi_free(scratch);
+  gd_gait_free(r);
+  return st;
+}

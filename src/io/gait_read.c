@@ -1,0 +1,734 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* gaitdyn: a gyroscope recording from a CSV or an OpenSim .sto file into a
+ * gdGaitInput (analysis layer; see include/gaitdyn/gait.h). Columns are
+ * recognised by name and unit (CSV, scalar .sto) or by IMU name (OpenSense
+ * Vec3 .sto), converted to rad/s, short NaN runs interpolated, uneven
+ * timestamps resampled onto a uniform grid (imu.h).
+ *
+ * The .sto layout, from opensim-core (OpenSim/Common/STOFileAdapter.h,
+ * DelimFileAdapter.h, OpenSim/Analyses/IMUDataReporter.cpp,
+ * OpenSim/Simulation/OpenSense/OpenSenseUtilities.cpp, IMU.h):
+ *     DataRate=100.000000
+ *     DataType=Vec3
+ *     version=3
+ *     OpenSimVersion=4.5
+ *     endheader
+ *     time<TAB>pelvis_imu<TAB>femur_r_imu<TAB>tibia_r_imu ...
+ *     0.01<TAB>0.1,-0.2,0.03<TAB>...
+ * columns tab separated, the components of a cell comma separated, rates in
+ * rad/s; gd_opensim_read parses it into label_x, label_y, label_z columns. */
+#include <ctype.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/imu.h"
+#include "gaitdyn/io/io.h"
+#include "core/internal.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+const gdGaitReadOptions gd_gait_read_default_options = {
+    .rate_hz = 0.0,
+    .axis = -1,
+    .flip = 0,
+    .max_gap_s = 0.1,
+    .min_duration_s = 2.0,
+    .progress = NULL,
+    .progress_user = NULL,
+};
+
+static const char* const side_name[2] = {"left", "right"};
+static const char* const seg_name[GD_NSEG] = {"thigh", "shank", "foot"};
+
+/* a gyroscope or accelerometer column recognised from its name */
+typedef struct gyroCol {
+  size_t col;
+  int side, seg, axis;
+  double factor; /* to rad/s (gyroscope) or m/s^2 (accelerometer) */
+  size_t fcol;   /* column of the file (1 = time) for messages; 0: name only (CSV) */
+  int vec;       /* 1: one component of a Vec3 cell (.sto IMU column) */
+  int acc;       /* 1: accelerometer channel (specific force) */
+} gyroCol;
+
+/* have[side][seg][k]: gyroscope axis k (0..2) or accelerometer axis k − ACC (3..5) found */
+#define ACC 3
+
+/* "path:line: column 'name'" (CSV), "path:line:col: column 'name'" (.sto),
+ * "path:line:col: column 'imu' component x" (Vec3 cell) for row i */
+static const char* where_col(char* w, size_t wsz, const char* path, const gdTable* t, const gyroCol* g,
+                             size_t i) {
+  const char* name = t->col[g->col].name;
+  if (!g->fcol) snprintf(w, wsz, "%s:%ld: column '%s'", path, t->line[i], name);
+  else if (!g->vec) snprintf(w, wsz, "%s:%ld:%zu: column '%s'", path, t->line[i], g->fcol, name);
+  else {
+    size_t len = strlen(name);
+    snprintf(w, wsz, "%s:%ld:%zu: column '%.*s' component %c", path, t->line[i], g->fcol,
+             (int)(len > 2 ? len - 2 : len), name, 'x' + g->axis);
+  }
+  return w;
+}
+
+/* parse "<side>_<seg>_<kind>_<axis>_<unit>" (name of length len, kind "gyr"
+ * or "acc"); returns 1 if the prefix matches, with *unit pointing at the
+ * unit suffix */
+static int parse_sensor_name(const char* name, size_t len, const char* kind, int* side, int* seg,
+                             int* axis, const char** unit) {
+  for (int s = 0; s < 2; s++)
+    for (int g = 0; g < GD_NSEG; g++) {
+      char pre[32];
+      snprintf(pre, sizeof pre, "%s_%s_%s_", side_name[s], seg_name[g], kind);
+      size_t lp = strlen(pre);
+      if (len < lp + 2 || strncmp(name, pre, lp) != 0) continue;
+      char a = name[lp];
+      if ((a != 'x' && a != 'y' && a != 'z') || name[lp + 1] != '_') continue;
+      *side = s, *seg = g, *axis = a - 'x';
+      *unit = name + lp + 2;
+      return 1;
+    }
+  return 0;
+}
+
+static int parse_gyro_name(const char* name, size_t len, int* side, int* seg, int* axis, const char** unit) {
+  return parse_sensor_name(name, len, "gyr", side, seg, axis, unit);
+}
+
+static int parse_acc_name(const char* name, size_t len, int* side, int* seg, int* axis, const char** unit) {
+  return parse_sensor_name(name, len, "acc", side, seg, axis, unit);
+}
+
+/* interpolate NaN runs up to maxgap samples linearly (held at the ends);
+ * returns the first sample of a longer run (or of an all-NaN column), or -1 */
+static long fill_gaps(double* x, size_t n, size_t maxgap, size_t* run_len) {
+  size_t i = 0;
+  while (i < n) {
+    if (!isnan(x[i])) {
+      i++;
+      continue;
+    }
+    size_t j = i;
+    while (j < n && isnan(x[j])) j++;
+    size_t len = j - i;
+    if (len > maxgap || (i == 0 && j == n)) {
+      *run_len = len;
+      return (long)i;
+    }
+    for (size_t q = i; q < j; q++) {
+      if (i == 0) x[q] = x[j];
+      else if (j == n) x[q] = x[i - 1];
+      else x[q] = x[i - 1] + (x[j] - x[i - 1]) * (double)(q - i + 1) / (double)(len + 1);
+    }
+    i = j;
+  }
+  return -1;
+}
+
+void gd_gait_recording_free(gdGaitRecording* rec) {
+  if (!rec) return;
+  for (int s = 0; s < 2; s++)
+    for (int g = 0; g < GD_NSEG; g++) {
+      gdi_free(rec->gyro[s][g]);
+      gdi_free(rec->acc[s][g]);
+    }
+  memset(rec, 0, sizeof *rec);
+}
+
+gdStatus gd_gait_csv_has_gyro(const char* path, int* found, char* err, size_t err_sz) {
+  GD_RETURN_IF(!path || !found, GD_ERR_ARG, err, err_sz, "gait: no path or result");
+  *found = 0;
+  FILE* f = fopen(path, "rb");
+  GD_RETURN_IF(!f, GD_ERR_IO, err, err_sz, "%s: cannot open", path);
+  fclose(f);
+  /* the header as gd_gait_read_csv reads it (comment and blank lines, any line
+   * ending, quotes, blanks around names, lines of any length); a file whose
+   * header does not read holds no gyroscope columns to route by */
+  gdCsvOptions co = gd_csv_default_options;
+  co.empty = GD_CSV_EMPTY_NAN;
+  co.allow_nonfinite = 1;
+  gdCsvReader* r = NULL;
+  char msg[256];
+  if (gd_csv_open(path, &co, &r, msg, sizeof msg) != GD_OK) return GD_OK;
+  const gdTable* h = gd_csv_reader_header(r);
+  for (size_t c = 0; h && c < h->ncols && !*found; c++) {
+    int s, g, a;
+    const char* unit;
+    const char* name = h->col[c].name;
+    if (name && parse_gyro_name(name, strlen(name), &s, &g, &a, &unit)) *found = 1;
+  }
+  gd_csv_close(r);
+  return GD_OK;
+}
+
+/* columns of the table: gyroscope channels with their units (gc[ng]);
+ * have[side][seg][axis] marks the channels found */
+static gdStatus find_columns(const gdTable* t, const char* path, long hline, int sto, const gdGaitReadOptions* o,
+                             gyroCol* gc, size_t* ng, int have[2][GD_NSEG][6], char* err, size_t err_sz) {
+  *ng = 0;
+  for (size_t c = 0; c < t->ncols; c++) {
+    int s, g, ax;
+    const char* unit;
+    const char* name = t->col[c].name;
+    if (parse_acc_name(name, strlen(name), &s, &g, &ax, &unit)) {
+      /* accelerometer: specific force in m/s^2 or in units of standard gravity */
+      double f;
+      if (!strcmp(unit, "m_s2")) f = 1.0;
+      else if (!strcmp(unit, "g")) f = GD_GAIT_STANDARD_GRAVITY;
+      else
+        return gdi_errf(err, err_sz, GD_ERR_UNITS, "%s:%ld: column '%s': unknown unit '%s' (expected m_s2 or g)",
+                        path, hline, name, unit);
+      GD_RETURN_IF(have[s][g][ACC + ax], GD_ERR_FORMAT, err, err_sz,
+                   "%s:%ld: column '%s': %s %s accelerometer axis %c given twice", path, hline, name, side_name[s],
+                   seg_name[g], 'x' + ax);
+      have[s][g][ACC + ax] = 1;
+      gc[(*ng)++] = (gyroCol){c, s, g, ax, f, sto ? c + 1 : 0, 0, 1};
+      continue;
+    }
+    if (!parse_gyro_name(name, strlen(name), &s, &g, &ax, &unit)) continue;
+    double f;
+    if (!strcmp(unit, "dps") || !strcmp(unit, "deg_s")) f = M_PI / 180.0;
+    else if (!strcmp(unit, "rad_s")) f = 1.0;
+    else
+      return gdi_errf(err, err_sz, GD_ERR_UNITS, "%s:%ld: column '%s': unknown unit '%s' (expected dps or rad_s)",
+                      path, hline, name, unit);
+    GD_RETURN_IF(have[s][g][ax], GD_ERR_FORMAT, err, err_sz, "%s:%ld: column '%s': %s %s axis %c given twice",
+                 path, hline, name, side_name[s], seg_name[g], 'x' + ax);
+    have[s][g][ax] = 1;
+    gc[(*ng)++] = (gyroCol){c, s, g, ax, f, sto ? c + 1 : 0, 0, 0};
+  }
+  int nevent = 0; /* the sensors events come from: shanks and feet */
+  for (int s = 0; s < 2; s++)
+    for (int ax = 0; ax < 3; ax++) nevent += have[s][GD_SHANK][ax] + have[s][GD_FOOT][ax];
+  GD_RETURN_IF(nevent == 0, GD_ERR_NODATA, err, err_sz,
+               "%s:%ld: no shank or foot gyroscope column (expected {left,right}_{shank|foot}_gyr_{x,y,z}_"
+               "{dps|rad_s}%s)",
+               path, hline, sto ? ", or DataType=Vec3 IMU columns such as tibia_r_imu" : "");
+  if (o->axis >= 0)
+    for (int s = 0; s < 2; s++)
+      for (int g = 0; g < GD_NSEG; g++) {
+        int any = have[s][g][0] + have[s][g][1] + have[s][g][2];
+        GD_RETURN_IF(any && !have[s][g][o->axis], GD_ERR_NODATA, err, err_sz,
+                     "%s:%ld: --axis %c but there is no %s_%s_gyr_%c_* column", path, hline, 'x' + o->axis,
+                     side_name[s], seg_name[g], 'x' + o->axis);
+      }
+  return GD_OK;
+}
+
+/* the longest run of missing samples interpolated at rate (NaN runs; gaps
+ * between time stamps), at most n */
+static size_t gap_samples(double max_gap_s, double rate, size_t n) {
+  double g = floor(max_gap_s * rate);
+  return g < (double)n ? (size_t)g : n;
+}
+
+/* time stamps (column tc; none when < 0) further apart than the grid at rate
+ * (the given one, else the time stamps' own) can bridge: more missing grid
+ * samples than a NaN run may have, plus half a sample for jitter. Resampling
+ * would fill them like a NaN run, and a few rows far apart would make the
+ * grid, and its memory, as large as the time span asks. */
+static gdStatus check_time_gaps(const gdTable* t, long tc, const char* path, const gdGaitReadOptions* o,
+                                double rate, size_t n, char* err, size_t err_sz) {
+  if (tc < 0) return GD_OK;
+  const double* tv = t->col[tc].v;
+  if (!isfinite(rate)) rate = gd_imu_rate_from_time(tv, n);
+  if (!(rate > 0)) return GD_ERR_NOMEM; /* times increase strictly: only its scratch can fail */
+  double maxgap = (double)gap_samples(o->max_gap_s, rate, n);
+  for (size_t i = 0; i + 1 < n; i++) {
+    double missing = (tv[i + 1] - tv[i]) * rate - 1.0;
+    GD_RETURN_IF(missing > maxgap + 0.5, GD_ERR_NODATA, err, err_sz,
+                 "%s:%ld: time jumps by %g s (from %g s): %.0f samples at %g Hz missing, more than the %g s "
+                 "that are interpolated",
+                 path, t->line[i + 1], tv[i + 1] - tv[i], tv[i], missing, rate, o->max_gap_s);
+  }
+  /* the grid's samples fit a size (with at most 32 channels of 8 bytes) */
+  double grid = floor((tv[n - 1] - tv[0]) * rate) + 1.0;
+  GD_RETURN_IF(!(grid < (double)(SIZE_MAX / 256)), GD_ERR_NOMEM, err, err_sz,
+               "%s: out of memory (%g samples of %g s at %g Hz)", path, grid, tv[n - 1] - tv[0], rate);
+  return GD_OK;
+}
+
+/* the recording once the table is read: checks, gaps, interleaving,
+ * resampling, per-sensor arrays (x and u are the caller's to free) */
+static gdStatus build(gdGaitRecording* rec, gdTable* t, const char* path, const gdGaitReadOptions* o,
+                      const gyroCol* gc, size_t ng, int have[2][GD_NSEG][6], long tc, double** xp, double** up,
+                      char* err, size_t err_sz) {
+  /* time base: the time column (tc >= 0), or the given rate for evenly spaced rows */
+  size_t n = t->nrows;
+  double rate = o->rate_hz > 0 ? o->rate_hz : NAN;
+  if (tc >= 0) GD_TRY(gd_table_check_time(t, (size_t)tc, err, err_sz));
+  else
+    GD_RETURN_IF(!isfinite(rate), GD_ERR_ARG, err, err_sz,
+                 "%s:1: no time_s column; give --rate HZ for evenly spaced rows", path);
+
+  /* gaps: NaN runs up to max_gap_s are interpolated */
+  double rate_est = tc >= 0 ? gd_imu_rate_from_time(t->col[tc].v, n) : rate;
+  if (!(rate_est > 0)) return GD_ERR_NOMEM; /* times increase strictly: only its scratch can fail */
+  size_t maxgap = gap_samples(o->max_gap_s, rate_est, n);
+  GD_TRY(check_time_gaps(t, tc, path, o, rate, n, err, err_sz));
+  for (size_t k = 0; k < ng; k++) {
+    size_t len = 0;
+    double* v = t->col[gc[k].col].v;
+    long bad = fill_gaps(v, n, maxgap, &len);
+    char w[600];
+    GD_RETURN_IF(bad >= 0, GD_ERR_NONFINITE, err, err_sz,
+                 "%s: %zu missing (NaN) samples from here, longer than the %.1f s that are interpolated",
+                 where_col(w, sizeof w, path, t, &gc[k], (size_t)bad), len, o->max_gap_s);
+    for (size_t i = 0; i < n; i++) {
+      GD_RETURN_IF(!isfinite(v[i]), GD_ERR_NONFINITE, err, err_sz, "%s: value is not finite",
+                   where_col(w, sizeof w, path, t, &gc[k], i));
+      /* beyond the high-g range of body-worn accelerometers */
+      GD_RETURN_IF(gc[k].acc && fabs(v[i] * gc[k].factor) > GD_GAIT_MAX_ACC, GD_ERR_DOMAIN, err, err_sz,
+                   "%s: %g is not a specific force of a body segment (more than %.0f m/s^2 = 100 g, wrong unit?)",
+                   where_col(w, sizeof w, path, t, &gc[k], i), v[i], GD_GAIT_MAX_ACC);
+      if (gc[k].acc) continue;
+      /* beyond any MEMS gyroscope's range (±2000 deg/s is the usual full scale) */
+      GD_RETURN_IF(fabs(v[i] * gc[k].factor) > GD_GAIT_MAX_RATE, GD_ERR_DOMAIN, err, err_sz,
+                   "%s: %g is not an angular rate of a body segment (more than %.0f rad/s, wrong unit?)",
+                   where_col(w, sizeof w, path, t, &gc[k], i), v[i], GD_GAIT_MAX_RATE);
+    }
+  }
+
+  /* interleave channels: 3 per sensor present (gyroscopes, rad/s, absent
+   * axes 0; then accelerometers, m/s^2), slot[acc][side][seg] its place */
+  int slot[2][2][GD_NSEG];
+  size_t nslot = 0;
+  for (int a = 0; a < 2; a++)
+    for (int s = 0; s < 2; s++)
+      for (int g = 0; g < GD_NSEG; g++) {
+        int b = a ? ACC : 0;
+        slot[a][s][g] = have[s][g][b] || have[s][g][b + 1] || have[s][g][b + 2] ? (int)nslot++ : -1;
+      }
+  int any_acc = 0;
+  for (size_t k = 0; k < ng; k++) any_acc |= gc[k].acc;
+  size_t nch = 3 * nslot;
+  double* x = *xp = gdi_calloc(n * nch, sizeof *x);
+  if (!x) return GD_ERR_NOMEM;
+  for (size_t k = 0; k < ng; k++) {
+    const double* v = t->col[gc[k].col].v;
+    size_t ch = (size_t)(3 * slot[gc[k].acc][gc[k].side][gc[k].seg] + gc[k].axis);
+    for (size_t i = 0; i < n; i++) x[nch * i + ch] = v[i] * gc[k].factor;
+  }
+  /* an accelerometer measures gravity plus the segment's acceleration: over a recording
+   * its mean magnitude is about 1 g; 3-axis means outside 0.5-2 g are a wrong unit */
+  for (int s = 0; s < 2 && any_acc; s++)
+    for (int g = 0; g < GD_NSEG; g++) {
+      if (!(have[s][g][ACC] && have[s][g][ACC + 1] && have[s][g][ACC + 2])) continue;
+      double sum = 0.0;
+      for (size_t i = 0; i < n; i++) {
+        const double* f = x + nch * i + (size_t)(3 * slot[1][s][g]);
+        sum += sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+      }
+      double m = sum / (double)n;
+      GD_RETURN_IF(!(m >= 0.5 * GD_GAIT_STANDARD_GRAVITY && m <= 2.0 * GD_GAIT_STANDARD_GRAVITY), GD_ERR_DOMAIN,
+                   err, err_sz,
+                   "%s:1: columns %s_%s_acc_{x,y,z}: mean specific force %.4g m/s^2 over the recording, where "
+                   "gravity alone gives 9.81 (expected 0.5-2 g; wrong unit?)",
+                   path, side_name[s], seg_name[g], m);
+    }
+
+  /* uneven or re-rated timestamps (worst interval more than 1 % off):
+   * linear resampling onto a uniform grid */
+  double t0 = 0.0;
+  if (tc >= 0) {
+    const double* tv = t->col[tc].v;
+    t0 = tv[0];
+    if (!isfinite(rate)) rate = rate_est;
+    double dt = 1.0 / rate, worst = 0;
+    for (size_t i = 0; i + 1 < n; i++) worst = fmax(worst, fabs(tv[i + 1] - tv[i] - dt));
+    if (worst > 0.01 * dt) {
+      size_t nn = 0;
+      gdStatus st = gd_imu_resample(up, &nn, tv, x, n, nch, rate, NULL);
+      if (st == GD_ERR_NOMEM) return st;
+      if (st != GD_OK) return gdi_errf(err, err_sz, st, "%s: resampling failed: %s", path, gd_status_str(st));
+      x = *up;
+      n = nn;
+      rec->resampled = 1;
+    }
+  }
+
+  /* per-sensor n×3 arrays */
+  gdGaitInput* gi = &rec->in;
+  for (int s = 0; s < 2; s++)
+    for (int g = 0; g < GD_NSEG; g++) {
+      int na = have[s][g][0] + have[s][g][1] + have[s][g][2];
+      if (!na) continue;
+      double* a = rec->gyro[s][g] = gdi_malloc(3 * n * sizeof *a);
+      if (!a) return GD_ERR_NOMEM;
+      for (size_t i = 0; i < n; i++)
+        for (int k = 0; k < 3; k++) a[3 * i + k] = x[nch * i + (size_t)(3 * slot[0][s][g] + k)];
+      gi->gyro[s][g] = a;
+      gi->naxes[s][g] = na;
+    }
+  /* per-sensor accelerometer n×3 arrays; one on a segment without a gyroscope is kept and noted
+   * (its sagittal axis comes from the gyroscope, anchor.h) */
+  for (int s = 0; s < 2 && any_acc; s++)
+    for (int g = 0; g < GD_NSEG; g++) {
+      int na = have[s][g][ACC] + have[s][g][ACC + 1] + have[s][g][ACC + 2];
+      if (!na) continue;
+      double* a = rec->acc[s][g] = gdi_malloc(3 * n * sizeof *a);
+      if (!a) return GD_ERR_NOMEM;
+      for (size_t i = 0; i < n; i++)
+        for (int k = 0; k < 3; k++) a[3 * i + k] = x[nch * i + (size_t)(3 * slot[1][s][g] + k)];
+      rec->acc_naxes[s][g] = na;
+      if (!gi->gyro[s][g]) {
+        size_t ln = strlen(rec->note);
+        if (ln + 3 < sizeof rec->note)
+          snprintf(rec->note + ln, sizeof rec->note - ln, "%s%s %s accelerometer without a gyroscope (not anchored)",
+                   ln ? "; " : "", side_name[s], seg_name[g]);
+      }
+    }
+  gi->n = n, gi->t0 = t0, gi->rate_hz = rate;
+  if (o->axis >= 0) {
+    gi->axis_given = 1;
+    gi->axis[o->axis] = o->flip ? -1.0 : 1.0;
+  }
+  GD_RETURN_IF((double)n < o->min_duration_s * rate, GD_ERR_NODATA, err, err_sz,
+               "%s: %.2f s of data; at least %g s are needed", path, (double)n / rate, o->min_duration_s);
+  return GD_OK;
+}
+
+/* the options of both readers */
+static gdStatus check_options(const char* path, const gdGaitReadOptions* o, char* err, size_t err_sz) {
+  GD_RETURN_IF(o->axis > 2 || !(o->max_gap_s >= 0) || !(o->min_duration_s >= 0), GD_ERR_ARG, err, err_sz,
+               "%s: read options out of range (axis %d, max gap %g s, min duration %g s)", path, o->axis,
+               o->max_gap_s, o->min_duration_s);
+  return GD_OK;
+}
+
+/* the CSV table into the recording */
+static gdStatus build_csv(gdGaitRecording* rec, gdTable* t, const char* path, const gdGaitReadOptions* o,
+                          gyroCol* gc, double** xp, double** up, char* err, size_t err_sz) {
+  GD_RETURN_IF(t->nrows < 2, GD_ERR_NODATA, err, err_sz, "%s: no data rows", path);
+  int have[2][GD_NSEG][6] = {{{0}}};
+  size_t ng = 0;
+  GD_TRY(find_columns(t, path, 1, 0, o, gc, &ng, have, err, err_sz));
+  return build(rec, t, path, o, gc, ng, have, gd_table_find(t, "time_s"), xp, up, err, err_sz);
+}
+
+/* the end of both readers: free the working set; on failure no partial
+ * recording is left (an out-of-memory gets its message here) */
+static gdStatus read_finish(gdStatus st, gdGaitRecording* rec, const char* path, gdTable* t, gyroCol* gc,
+                            double* x, double* u, char* err, size_t err_sz) {
+  if (st == GD_ERR_NOMEM) gdi_errf(err, err_sz, st, "%s: out of memory", path);
+  gd_imu_free(u);
+  gdi_free(x);
+  gdi_free(gc);
+  gd_table_free(t);
+  if (st != GD_OK) gd_gait_recording_free(rec);
+  return st;
+}
+
+gdStatus gd_gait_read_csv(gdGaitRecording* rec, const char* path, const gdGaitReadOptions* opt, char* err,
+                          size_t err_sz) {
+  GD_RETURN_IF(!rec || !path, GD_ERR_ARG, err, err_sz, "gait: no recording or path");
+  memset(rec, 0, sizeof *rec);
+  const gdGaitReadOptions* o = opt ? opt : &gd_gait_read_default_options;
+  GD_TRY(check_options(path, o, err, err_sz));
+
+  /* the table: NaN and empty fields allowed (gaps are filled afterwards) */
+  gdCsvOptions co = gd_csv_default_options;
+  co.empty = GD_CSV_EMPTY_NAN;
+  co.allow_nonfinite = 1;
+  co.progress = o->progress;
+  co.progress_user = o->progress_user;
+  gdTable* t = NULL;
+  GD_TRY(gd_csv_read(path, &co, &t, err, err_sz));
+  rec->rows = t->nrows;
+  double* x = NULL;
+  double* u = NULL;
+  gyroCol* gc = gdi_calloc(t->ncols + 1, sizeof *gc);
+  gdStatus st = gc ? build_csv(rec, t, path, o, gc, &x, &u, err, err_sz) : GD_ERR_NOMEM;
+  return read_finish(st, rec, path, t, gc, x, u, err, err_sz);
+}
+
+/* ------------------------------------------------------------------------ */
+/* OpenSim .sto: IMU angular velocities (DataType=Vec3) or scalar columns */
+
+#define STO_LINE_MAX (1 << 20) /* longest header or label line looked at */
+
+/* the next line of f into *buf (grown; line break removed); 0 at the end of
+ * the file, -1 out of memory, -2 longer than STO_LINE_MAX (not a header) */
+static int next_line(FILE* f, char** buf, size_t* cap) {
+  size_t len = 0;
+  for (;;) {
+    if (*cap - len < 2) {
+      size_t nc = *cap ? 2 * *cap : 512;
+      if (nc > STO_LINE_MAX) return -2;
+      char* b = gdi_realloc(*buf, nc);
+      if (!b) return -1;
+      *buf = b, *cap = nc;
+    }
+    if (!fgets(*buf + len, (int)(*cap - len), f)) {
+      (*buf)[len] = '\0';
+      return len > 0;
+    }
+    len += strlen(*buf + len);
+    if (len && (*buf)[len - 1] == '\n') break;
+  }
+  while (len && ((*buf)[len - 1] == '\n' || (*buf)[len - 1] == '\r')) len--;
+  (*buf)[len] = '\0';
+  return 1;
+}
+
+/* what the header says (the keys OpenSim's own reader uses, DelimFileAdapter) */
+typedef struct stoHeader {
+  int endheader;      /* 1: an "endheader" line was found */
+  char datatype[64];  /* DataType= value ("" when absent) */
+  long datatype_line; /* its line */
+  int in_degrees;     /* inDegrees=yes */
+  double data_rate;   /* DataRate= value, Hz (NaN when absent) */
+  char* labels;       /* the label line after endheader (owned; NULL when none) */
+  long label_line;
+} stoHeader;
+
+/* text without leading and trailing blanks, in place */
+static char* trim(char* s) {
+  while (*s == ' ' || *s == '\t') s++;
+  size_t n = strlen(s);
+  while (n && (s[n - 1] == ' ' || s[n - 1] == '\t')) s[--n] = '\0';
+  return s;
+}
+
+/* case-insensitive equality of a[0..n) and b */
+static int ieqn(const char* a, size_t n, const char* b) {
+  for (size_t i = 0; i < n; i++, b++)
+    if (!*b || tolower((unsigned char)a[i]) != tolower((unsigned char)*b)) return 0;
+  return *b == '\0';
+}
+
+/* scan the header of path up to and including the label line */
+static gdStatus sto_header(const char* path, stoHeader* h, char* err, size_t err_sz) {
+  memset(h, 0, sizeof *h);
+  h->data_rate = NAN;
+  FILE* f = fopen(path, "rb");
+  GD_RETURN_IF(!f, GD_ERR_IO, err, err_sz, "%s: cannot open", path);
+  char* buf = NULL;
+  size_t cap = 0;
+  long line = 0;
+  int r;
+  while ((r = next_line(f, &buf, &cap)) > 0) {
+    line++;
+    char* s = trim(buf);
+    if (!h->endheader) {
+      if (!strcmp(s, "endheader")) {
+        h->endheader = 1;
+        continue;
+      }
+      char* eq = strchr(s, '=');
+      if (!eq || eq == s) continue;
+      *eq = '\0';
+      char *k = trim(s), *v = trim(eq + 1);
+      if (!strcmp(k, "DataType")) {
+        snprintf(h->datatype, sizeof h->datatype, "%s", v);
+        h->datatype_line = line;
+      } else if (!strcmp(k, "inDegrees")) {
+        h->in_degrees = ieqn(v, strlen(v), "yes") || ieqn(v, strlen(v), "true") || !strcmp(v, "1");
+      } else if (!strcmp(k, "DataRate")) {
+        char* e;
+        double d = strtod(v, &e);
+        if (e != v && !*trim(e) && d > 0 && isfinite(d)) h->data_rate = d;
+      }
+      continue;
+    }
+    if (!*s) continue; /* blank lines before the labels */
+    size_t n = strlen(s) + 1;
+    h->labels = gdi_malloc(n);
+    if (h->labels) memcpy(h->labels, s, n);
+    h->label_line = line;
+    break;
+  }
+  gdi_free(buf);
+  fclose(f);
+  /* a line too long for a header ends the scan: the table reader names it */
+  GD_RETURN_IF(r == -1 || (h->label_line && !h->labels), GD_ERR_NOMEM, err, err_sz, "%s:%ld: out of memory", path,
+               line + 1);
+  return GD_OK;
+}
+
+/* an IMU on a thigh, shank or foot from its label: {femur|thigh|tibia|shank|calcn|foot}_
+ * {r|l|right|left} or {r|l|right|left}_{femur|...}, with or without "_imu", any case
+ * (OpenSense names an IMU after its body: femur_r_imu, tibia_l_imu, calcn_r_imu) */
+static int parse_imu_name(const char* name, size_t len, int* side, int* seg) {
+  static const char* const segw[6] = {"femur", "thigh", "tibia", "shank", "calcn", "foot"};
+  static const int segv[6] = {GD_THIGH, GD_THIGH, GD_SHANK, GD_SHANK, GD_FOOT, GD_FOOT};
+  static const char* const sidew[4] = {"l", "left", "r", "right"};
+  if (len > 4 && ieqn(name + len - 4, 4, "_imu")) len -= 4;
+  for (int a = 0; a < 6; a++)
+    for (int b = 0; b < 4; b++) {
+      size_t la = strlen(segw[a]), lb = strlen(sidew[b]);
+      if (len != la + 1 + lb) continue;
+      int seg_first = ieqn(name, la, segw[a]) && name[la] == '_' && ieqn(name + la + 1, lb, sidew[b]);
+      int side_first = ieqn(name, lb, sidew[b]) && name[lb] == '_' && ieqn(name + lb + 1, la, segw[a]);
+      if (seg_first || side_first) {
+        *seg = segv[a];
+        *side = b < 2 ? 0 : 1;
+        return 1;
+      }
+    }
+  return 0;
+}
+
+/* append ", name" (or "name" first) to a list, "..." once it is full */
+static void list_add(char* list, size_t sz, const char* name, size_t len) {
+  size_t n = strlen(list);
+  if (n + 4 >= sz || !strcmp(list + (n >= 3 ? n - 3 : 0), "...")) return;
+  if (n + len + 6 >= sz) snprintf(list + n, sz - n, "%s...", n ? ", " : "");
+  else snprintf(list + n, sz - n, "%s%.*s", n ? ", " : "", (int)len, name);
+}
+
+/* the IMU columns of a Vec3 table (label_x, label_y, label_z each) */
+static gdStatus find_imu_columns(const gdTable* t, const char* path, const stoHeader* h, gyroCol* gc, size_t* ng,
+                                 int have[2][GD_NSEG][6], char* note, size_t note_sz, char* err, size_t err_sz) {
+  static const char* const side_adj[2] = {"left", "right"};
+  double f = h->in_degrees ? M_PI / 180.0 : 1.0;
+  size_t first[2][GD_NSEG] = {{0, 0, 0}, {0, 0, 0}};
+  char all[200] = "", ignored[200] = "";
+  size_t nignored = 0;
+  *ng = 0;
+  for (size_t c = 1; c + 2 < t->ncols; c += 3) {
+    const char* nm = t->col[c].name;
+    size_t len = strlen(nm) - 2, fcol = 2 + (c - 1) / 3; /* without the "_x" */
+    list_add(all, sizeof all, nm, len);
+    int s, g;
+    if (!parse_imu_name(nm, len, &s, &g)) {
+      list_add(ignored, sizeof ignored, nm, len);
+      nignored++;
+      continue;
+    }
+    if (first[s][g]) {
+      const char* pn = t->col[1 + 3 * (first[s][g] - 2)].name;
+      return gdi_errf(err, err_sz, GD_ERR_FORMAT,
+                      "%s:%ld:%zu: column '%.*s': a second %s %s IMU (the first is column %zu '%.*s')", path,
+                      h->label_line, fcol, (int)len, nm, side_adj[s], seg_name[g], first[s][g],
+                      (int)(strlen(pn) - 2), pn);
+    }
+    first[s][g] = fcol;
+    for (int ax = 0; ax < 3; ax++) {
+      have[s][g][ax] = 1;
+      gc[(*ng)++] = (gyroCol){c + (size_t)ax, s, g, ax, f, fcol, 1, 0};
+    }
+  }
+  GD_RETURN_IF(!first[0][GD_SHANK] && !first[1][GD_SHANK] && !first[0][GD_FOOT] && !first[1][GD_FOOT],
+               GD_ERR_NODATA, err, err_sz,
+               "%s:%ld: no shank or foot IMU (expected a column tibia_r_imu, tibia_l_imu, calcn_r_imu or "
+               "calcn_l_imu; shank_r, right_foot, ... with or without _imu are also accepted); the file has %s",
+               path, h->label_line, all[0] ? all : "no IMU columns");
+  if (nignored)
+    snprintf(note, note_sz, "ignored %zu IMU column%s on no thigh, shank or foot: %s", nignored,
+             nignored == 1 ? "" : "s", ignored);
+  return GD_OK;
+}
+
+/* the file name says accelerations (OpenSense's <base>_linear_accelerations.sto) */
+static int name_says_accel(const char* path) {
+  const char* b = path;
+  for (const char* p = path; *p; p++)
+    if (*p == '/' || *p == '\\') b = p + 1;
+  for (; *b; b++)
+    if (ieqn(b, 5, "accel")) return 1;
+  return 0;
+}
+
+/* append "; text" to a note */
+static void note_add(char* note, size_t sz, const char* text) {
+  size_t n = strlen(note);
+  if (n + 3 < sz) snprintf(note + n, sz - n, "%s%s", n ? "; " : "", text);
+}
+
+gdStatus gd_gait_read_sto(gdGaitRecording* rec, const char* path, const gdGaitReadOptions* opt, char* err,
+                          size_t err_sz) {
+  GD_RETURN_IF(!rec || !path, GD_ERR_ARG, err, err_sz, "gait: no recording or path");
+  memset(rec, 0, sizeof *rec);
+  const gdGaitReadOptions* o = opt ? opt : &gd_gait_read_default_options;
+  GD_TRY(check_options(path, o, err, err_sz));
+
+  /* the header first: a table of another kind is refused before its data is read */
+  stoHeader h;
+  GD_TRY(sto_header(path, &h, err, err_sz));
+  gdi_free(h.labels);
+  const char* dt = h.datatype;
+  int vec = !strcmp(dt, "Vec3");
+  if (!strcmp(dt, "Quaternion"))
+    return gdi_errf(err, err_sz, GD_ERR_UNSUPPORTED,
+                    "%s:%ld: DataType=Quaternion holds IMU orientations, not angular velocities (expected "
+                    "DataType=Vec3 rates in rad/s, e.g. OpenSense's <base>_angular_velocity.sto)",
+                    path, h.datatype_line);
+  if (dt[0] && !vec && strcmp(dt, "double"))
+    return gdi_errf(err, err_sz, GD_ERR_UNSUPPORTED,
+                    "%s:%ld: DataType=%s is not an angular-velocity table (expected DataType=Vec3 with one x,y,z "
+                    "cell per IMU in rad/s, or double columns named {left,right}_{thigh,shank,foot}_gyr_{x,y,z}_"
+                    "{dps|rad_s})",
+                    path, h.datatype_line, dt);
+  if (vec && name_says_accel(path))
+    return gdi_errf(err, err_sz, GD_ERR_FORMAT,
+                    "%s: the file name says accelerations (OpenSense writes <base>_linear_accelerations.sto in "
+                    "the same Vec3 layout as angular velocities); expected the angular velocities "
+                    "(<base>_angular_velocity.sto)",
+                    path);
+
+  /* the table (tab-separated cells, x,y,z components; NaN kept for the gap filling) */
+  gdTable* t = NULL;
+  GD_TRY(gd_opensim_read(path, &t, err, err_sz));
+  rec->rows = t->nrows;
+  double* x = NULL;
+  double* u = NULL;
+  int have[2][GD_NSEG][6] = {{{0}}};
+  size_t ng = 0;
+  gyroCol* gc = gdi_calloc(t->ncols + 1, sizeof *gc);
+  gdStatus st = gc ? GD_OK : GD_ERR_NOMEM;
+  if (st == GD_OK && t->nrows < 2) st = gdi_errf(err, err_sz, GD_ERR_NODATA, "%s: no data rows", path);
+  if (st == GD_OK)
+    st = vec ? find_imu_columns(t, path, &h, gc, &ng, have, rec->note, sizeof rec->note, err, err_sz)
+             : find_columns(t, path, h.label_line, 1, o, gc, &ng, have, err, err_sz);
+  if (st == GD_OK) st = build(rec, t, path, o, gc, ng, have, 0, &x, &u, err, err_sz);
+  /* the time stamps are what counts; a header DataRate they contradict is noted */
+  if (st == GD_OK && isfinite(h.data_rate)) {
+    double fs = gd_imu_rate_from_time(t->col[0].v, t->nrows);
+    if (fs > 0 && fabs(fs - h.data_rate) > 0.01 * h.data_rate) {
+      char msg[160];
+      snprintf(msg, sizeof msg, "the header's DataRate=%g Hz disagrees with the time stamps (%.6g Hz), which are used",
+               h.data_rate, fs);
+      note_add(rec->note, sizeof rec->note, msg);
+    }
+  }
+  return read_finish(st, rec, path, t, gc, x, u, err, err_sz);
+}
+
+gdStatus gd_gait_read(gdGaitRecording* rec, const char* path, const gdGaitReadOptions* opt, char* err,
+                      size_t err_sz) {
+  if (path && gd_io_format_from_path(path) == GD_FORMAT_MOT) return gd_gait_read_sto(rec, path, opt, err, err_sz);
+  return gd_gait_read_csv(rec, path, opt, err, err_sz);
+}
+
+gdStatus gd_gait_sto_has_gyro(const char* path, int* found, char* err, size_t err_sz) {
+  GD_RETURN_IF(!path || !found, GD_ERR_ARG, err, err_sz, "gait: no path or result");
+  *found = 0;
+  stoHeader h;
+  GD_TRY(sto_header(path, &h, err, err_sz));
+  if (h.endheader && h.labels) {
+    /* labels split like gd_opensim_read (gdi_split): at tabs when there are any, each
+     * label trimmed of blanks and CRs, else at runs of blanks, tabs and CRs */
+    static const char blank[] = " \t\r\n";
+    const char* sep = strchr(h.labels, '\t') ? "\t" : blank;
+    size_t k = 0;
+    for (char* p = h.labels; *p && !*found; k++) {
+      size_t len = strcspn(p, sep);
+      const char* q = p;
+      while (len && memchr(blank, *q, 4)) q++, len--;
+      while (len && memchr(blank, q[len - 1], 4)) len--;
+      int s, g, a;
+      const char* unit;
+      if (k > 0 && len && (parse_imu_name(q, len, &s, &g) || (len > 4 && ieqn(q + len - 4, 4, "_imu")) ||
+                           parse_gyro_name(q, len, &s, &g, &a, &unit)))
+        *found = 1;
+      p += strcspn(p, sep);
+      p += strspn(p, sep);
+    }
+  }
+  gdi_free(h.labels);
+  return GD_OK;
+}
