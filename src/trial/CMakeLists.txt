@@ -4,6 +4,7 @@ gd_layer(trial SOURCES
   actuator.c
   capacity.c
   constrain.c
+  grf.c
   markers.c
   simulate.c
   swing.c
