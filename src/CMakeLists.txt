@@ -1,16 +1,18 @@
-# SPDX-License-Identifier: GPL-3.0-or-later
 # The library, one folder per layer; each layer sees only the layers below it
 # (tests/layers.sh checks the includes and the symbols):
 #   core   model, dynamics, controllers, causal filters, streaming detector,
 #          strength model. libm only, no heap per sample, builds for a
 #          microcontroller: libgaitdyn-core, gaitdyn::core.
-#   gyro   gyroscope gait analysis: axes, events, temporal/spatial, ZUPT.
+#   io     the data the analyses take and the files they come from: tables,
+#          units, CSV, .mot/.sto, .trc, C3D, ground reaction forces, model
+#          and controller JSON.
+#   gyro   gyroscope gait analysis: recordings, axes, events, temporal and
+#          spatial parameters, ZUPT.
 #   trial  whole trials: inverse dynamics, markers -> angles, simulation,
-#          capacity, actuator demand.
-#   io     file formats (CSV, .mot/.sto, .trc, C3D), recording readers, JSON.
+#          capacity, actuator demand (with the motor/actuator JSON).
 #   app    the main job: analyze, report, plot (PLplot, HTML, directories):
 #          libgaitdyn-report, gaitdyn::report, linked by the CLI.
-# core..io make libgaitdyn (gaitdyn::gaitdyn shared, gaitdyn::static).
+# core..trial make libgaitdyn (gaitdyn::gaitdyn shared, gaitdyn::static).
 
 # gd_layer(name SOURCES ... [DEPS lower layers and packages]): the layer's
 # objects, compiled once and shared by its static archive and the libraries
@@ -26,9 +28,9 @@ function(gd_layer name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(gyro)
 add_subdirectory(trial)
-add_subdirectory(io)
 add_subdirectory(app)
 
 # gaitdyn::core: the core alone, static, libm only (firmware links this)
@@ -40,9 +42,9 @@ target_link_libraries(gaitdyn_core PUBLIC ${M_LIBRARY})
 set_target_properties(gaitdyn_core PROPERTIES OUTPUT_NAME gaitdyn-core EXPORT_NAME core)
 add_library(gaitdyn::core ALIAS gaitdyn_core)
 
-# libgaitdyn: core, gyro, trial and io, static and shared
-set(GD_LIB_OBJECTS $<TARGET_OBJECTS:gdo_core> $<TARGET_OBJECTS:gdo_gyro>
-    $<TARGET_OBJECTS:gdo_trial> $<TARGET_OBJECTS:gdo_io>)
+# libgaitdyn: core, io, gyro and trial, static and shared
+set(GD_LIB_OBJECTS $<TARGET_OBJECTS:gdo_core> $<TARGET_OBJECTS:gdo_io>
+    $<TARGET_OBJECTS:gdo_gyro> $<TARGET_OBJECTS:gdo_trial>)
 # third-party libraries: imported targets inside the build, plain names for
 # consumers of the installed static library (the headers expose none of them)
 set(GD_DEP_NAMES gsl gslcblas cjson csv m)

@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# gyro: gyroscope gait analysis on top of core (GSL for the axis eigenvectors)
+# gyro: gyroscope gait analysis and its recording readers, on top of core and io
+# (GSL for the axis eigenvectors)
 gd_layer(gyro SOURCES
   anchor_acc.c
   events.c
   filter_zerolag.c
   gait.c
+  gait_read.c
   imu.c
   spatial.c
   synth.c

@@ -4,16 +4,14 @@ gd_layer(io SOURCES
   atomic.c
   c3d.c
   csv.c
-  gait_read.c
+  grf.c
   io.c
   lines.c
   opensim.c
   table.c
   trc.c
   unit.c
-  json/actuator_json.c
   json/controller_json.c
   json/model_json.c
-  json/motor_json.c
   DEPS PkgConfig::CJSON)
 target_include_directories(gdo_io PRIVATE ${CSV_INCLUDE_DIR})

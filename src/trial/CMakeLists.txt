@@ -1,12 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# trial: whole-trial analyses on top of core and gyro (GSL: ODE solver, interpolation, statistics)
+# trial: whole-trial analyses on top of core, io and gyro (GSL: ODE solver,
+# interpolation, statistics; cJSON: the motor and actuator JSON beside their domain)
 gd_layer(trial SOURCES
   actuator.c
+  actuator_json.c
   capacity.c
   constrain.c
-  grf.c
   markers.c
+  motor_json.c
   simulate.c
   swing.c
   trial.c
-  DEPS PkgConfig::GSL)
+  DEPS PkgConfig::GSL PkgConfig::CJSON)

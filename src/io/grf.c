@@ -2,7 +2,7 @@
 /* gaitdyn: ground reaction force series (grf.h). */
 #include <string.h>
 
-#include "gaitdyn/trial/grf.h"
+#include "gaitdyn/io/grf.h"
 #include "core/internal.h"
 
 void gd_grf_free(gdGrf* g) {
