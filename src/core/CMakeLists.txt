@@ -16,6 +16,7 @@ gd_layer(core SOURCES
   lagrange.c
   model.c
   mvt.c
+  newton_euler.c
   pdtrack.c
   status.c
   DEPS ${M_LIBRARY})
