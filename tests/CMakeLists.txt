@@ -110,3 +110,17 @@ if(GD_BUILD_CLI)
     set_tests_properties(cli_${n} PROPERTIES SKIP_RETURN_CODE 77 LABELS "cli")
   endforeach()
 endif()
+
+# the layers' floor plan: includes and symbols go only downwards, the core
+# needs nothing but libm (tests/layers/layers.sh)
+set(GD_LAYER_OBJECTS "")
+foreach(l core io gyro trial app)
+  string(APPEND GD_LAYER_OBJECTS "${l} $<JOIN:$<TARGET_OBJECTS:gdo_${l}>, >\n")
+endforeach()
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/layer_objects.txt CONTENT "${GD_LAYER_OBJECTS}")
+set(GD_LAYERS_SH ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers.sh)
+add_test(NAME layers_includes COMMAND bash ${GD_LAYERS_SH} includes ${PROJECT_SOURCE_DIR})
+add_test(NAME layers_symbols COMMAND bash ${GD_LAYERS_SH} symbols ${CMAKE_CURRENT_BINARY_DIR}/layer_objects.txt)
+add_test(NAME layers_core_libm COMMAND bash ${GD_LAYERS_SH} core $<TARGET_FILE:gaitdyn_core>
+  "$<TARGET_PROPERTY:gaitdyn_core,INTERFACE_LINK_LIBRARIES>")
+set_tests_properties(layers_includes layers_symbols layers_core_libm PROPERTIES LABELS "unit;layers")

@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: MIT
 # core: libm only; no GSL, cJSON, libcsv or file I/O; no heap in anything per sample
 gd_layer(core SOURCES
-  alloc.c
   anthro.c
   controller.c
   damper.c

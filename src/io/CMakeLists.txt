@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # io: file formats, recording readers and the JSON serialisers (libcsv, cJSON)
 gd_layer(io SOURCES
+  alloc.c
   atomic.c
   c3d.c
   csv.c

@@ -1,4 +1,4 @@
-/* SPDX-License-Identifier: MIT */
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: the single allocation choke point of the offline layers.
  *
  * Everything that allocates outside the per-sample core goes through these
@@ -14,7 +14,7 @@
 #include <sys/mman.h>
 #endif
 
-#include "internal.h"
+#include "core/internal.h"
 
 static long fail_at = 0;      /* fail the n-th allocation from the reset, 0 = never */
 static long n_alloc = 0;      /* allocations attempted since the reset */
