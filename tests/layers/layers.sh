@@ -36,7 +36,7 @@ check_includes() {
       done < <(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]\([^">]*\)[">].*/\1/p' "$f")
     done
   done
-  echo "includes: $n checked in src/ and include/gaitdyn/, layers ${layers[*]}"
+  echo "includes: $n checked in src/ and include/gaitdyn/, layers ${layers[*]}$([ $bad = 0 ] && echo ": all downwards")"
   return $bad
 }
 
@@ -64,7 +64,7 @@ check_symbols() {
       fi
     done
   done
-  echo "symbols: ${#owner[@]} gd_/gdi_ definitions, each layer uses only its own and lower ones"
+  [ $bad = 0 ] && echo "symbols: ${#owner[@]} gd_/gdi_ definitions, each layer uses only its own and lower ones"
   return $bad
 }
 
@@ -86,7 +86,7 @@ check_core() {
   for s in ${links//;/ }; do
     case "$s" in m|-lm|*/libm.so|*/libm.a) ;; *) echo "core violation: gaitdyn_core links '$s'"; bad=1 ;; esac
   done
-  echo "core: $(basename "$lib") uses $(comm -23 <(echo "$und") <(echo "$def") | wc -l) outside symbols, all libm or allowed libc; links: ${links:-nothing}"
+  [ $bad = 0 ] && echo "core: $(basename "$lib") uses $(comm -23 <(echo "$und") <(echo "$def") | wc -l) outside symbols, all libm or allowed libc; links: ${links:-nothing}"
   return $bad
 }
 
