@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* gaitdyn: segment inertial parameters from body mass and height (Winter 2009
- * Table 4.1; de Leva 1996 Table 4), see include/gaitdyn/anthro.h.
+ * Table 4.1; de Leva 1996 Table 4), see include/gaitdyn/core/anthro.h.
  * Core layer: libm only, no heap. */
 #include <math.h>
 #include <stdio.h>

@@ -82,7 +82,7 @@ static inline gdReal gdi_leg_phi(gdReal lt, gdReal ls, gdReal theta_k, gdReal sk
 static inline void gdi_ctrl_leg(gdReal lt, gdReal ls, gdReal theta_t, gdReal rate_t,
                                 gdReal theta_k, gdReal rate_k, gdReal* length, gdReal* alpha,
                                 gdReal* alpha_rate) {
-  /* hip-knee-ankle triangle (DESIGN §3 item 3) */
+  /* hip-knee-ankle triangle (docs/paper-errata.md §3) */
   gdReal sk, ck;
   gdi_ctrl_sincos(theta_k, &sk, &ck);
   const gdReal L2 = lt * lt + ls * ls + GDI_R(2.0) * lt * ls * ck;

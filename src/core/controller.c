@@ -1,16 +1,16 @@
 /* SPDX-License-Identifier: MIT */
-/* gaitdyn: knee controllers of the per-sample core (include/gaitdyn/control.h).
+/* gaitdyn: knee controllers of the per-sample core (include/gaitdyn/core/control.h).
  *
  * - PAPER: the three-phase swing controller of paper §III, implemented from
- *   its definition (DESIGN §3 item 5), not from eq. 2.18: passive flexion,
+ *   its definition (docs/paper-errata.md §5), not from eq. 2.18: passive flexion,
  *   active flexion τ = −k·min(α̇, 0) while the leg is too long for the foot
  *   to clear the ground, then stop and extension before heel strike.
  * - GEYER: the swing-leg logic the paper's controller comes from (Desai &
- *   Geyer; Thatte & Geyer 2016; methods.md §5.1): flexion, hold, stop,
+ *   Geyer; Thatte & Geyer 2016; docs/methods.md §5.1): flexion, hold, stop,
  *   extend, plus the swing hip PD toward the SIMBICON-style target angle.
  * - IMPEDANCE: a four-state finite-state impedance controller (Sup, Bohara,
  *   Goldfarb 2008), τ = −k (θ − θe) − b θ̇ (+ cubic), parameter sets A and B
- *   of methods.md §5.2.
+ *   of docs/methods.md §5.2 (docs/controller.md §2-§4).
  * - PD: knee tracking of a reference through the low-level PD tracker.
  * Every type sends its knee torque through the torque / rate limiter.
  * libm only, no heap, no I/O, no loops in the step. */
@@ -36,7 +36,7 @@
 #define NOCOND \
   { GD_SIG_NONE, 0, GDI_R(0.0) }
 
-/* set A: Thatte & Geyer 2016 "Vanderbilt prosthetic control" (methods.md §5.2) */
+/* set A: Thatte & Geyer 2016 "Vanderbilt prosthetic control" (docs/methods.md §5.2) */
 #define IMP_SET_A {{ \
     /* stance 1: knee k 3.7 N·m/deg, θe 8°; ankle k 5 N·m/deg, θe 5°, plus \
      * 0.5 N·m/deg³ on (θa + 2°)³ only while θa < −2°; \
@@ -69,7 +69,7 @@
 }}
 const gdImpSettings gd_imp_set_a = IMP_SET_A;
 
-/* set B: Open-Source Leg example FSM (methods.md §5.2), gains in N·m/rad */
+/* set B: Open-Source Leg example FSM (docs/methods.md §5.2), gains in N·m/rad */
 const gdImpSettings gd_imp_set_b = {{
     /* early stance; exit: load > 0.25 BW and ankle > 6° */
     {JOINT(99.372, 3.180, 5.0),
@@ -299,7 +299,7 @@ void gd_ctrl_start_swing(gdController* c) {
 /* ------------------------------------------------------------------------ */
 /* per-type laws                                                            */
 
-/* impedance torque of one joint (methods.md §5.2) */
+/* impedance torque of one joint (docs/methods.md §5.2) */
 static gdReal imp_torque(const gdImpJoint* j, gdReal th, gdReal rate) {
   gdReal tau = -j->b * rate;
   if (th < j->spring_below) tau -= j->k * (th - j->theta_e);
@@ -375,7 +375,7 @@ static GDI_ALWAYS_INLINE gdReal paper_step(gdController* c, const gdCtrlSample* 
   }
 }
 
-/* methods.md §5.1: flexion, hold, stop, extend (torques of active states summed) */
+/* docs/methods.md §5.1: flexion, hold, stop, extend (torques of active states summed) */
 static GDI_ALWAYS_INLINE gdReal geyer_step(gdController* c, const gdCtrlSample* in, gdReal L, gdReal alpha,
                          gdReal dalpha, gdReal alpha_tgt, gdReal alpha_stop, int contact,
                          int unloaded) {

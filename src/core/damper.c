@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* gaitdyn: hydraulic knee damper: geometry, force laws and knee torque
- * (include/gaitdyn/damper.h, docs/damper.md). */
+ * (include/gaitdyn/core/damper.h, docs/damper.md). */
 #include <math.h>
 
 #include "gaitdyn/core/damper.h"

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT */
-/* gaitdyn: initialisation of the per-run data of the leg (include/gaitdyn/dynamics.h). */
+/* gaitdyn: initialisation of the per-run data of the leg (include/gaitdyn/core/dynamics.h). */
 #include <string.h>
 
 #include "gaitdyn/core/dynamics.h"

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* gaitdyn: batch inverse dynamics over structure-of-arrays samples, the
- * fast path of gd_inverse (include/gaitdyn/dynamics.h).
+ * fast path of gd_inverse (include/gaitdyn/core/dynamics.h).
  *
  * This one file is compiled with -ffast-math -fopenmp-simd (src/CMakeLists.txt)
  * so that glibc declares its vector sin/cos (libmvec) and gcc vectorises the
@@ -74,7 +74,7 @@ static void block_kernel(double d11, double d22, double h, double g1, double g2,
 #pragma omp simd
   for (size_t j = 0; j < nb; j++) ck[j] = cos(qt[j] + qs[j]);
 
-  /* Γ = D θ̈ + C θ̇ + G; τk = Γ2, T1 = Γ1 − Γ2 (DESIGN.md §2) */
+  /* Γ = D θ̈ + C θ̇ + G; τk = Γ2, T1 = Γ1 − Γ2 (docs/conventions.md §3-§4) */
 #pragma omp simd
   for (size_t j = 0; j < nb; j++) {
     const double m12 = -h * ck[j];

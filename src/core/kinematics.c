@@ -2,7 +2,7 @@
 /* gaitdyn: leg kinematics of the two-link model: positions, velocities, the
  * hip-knee-ankle triangle (leg length, hip angle, leg line, leg angle α and
  * their analytic rates), inverse kinematics and angle conversions.
- * See include/gaitdyn/kinematics.h. Core layer: libm only, no heap. */
+ * See include/gaitdyn/core/kinematics.h. Core layer: libm only, no heap. */
 #include <math.h>
 #include <string.h>
 

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* gaitdyn: closed-form Lagrangian terms of the two-link leg (paper eq. 1.1-1.5,
- * DESIGN.md §2): mass matrix D(θ), Coriolis/centrifugal vector C(θ,θ̇)θ̇,
+ * docs/conventions.md §3): mass matrix D(θ), Coriolis/centrifugal vector C(θ,θ̇)θ̇,
  * gravity G(θ) with the optional hip-acceleration pseudo-forces, and energy. */
 #include <math.h>
 

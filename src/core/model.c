@@ -112,7 +112,7 @@ gdStatus gd_model_finalize(gdModel* m, char* err, size_t err_sz) {
   m->name[GD_NAME_MAX - 1] = '\0';
   m->source[GD_NAME_MAX - 1] = '\0';
 
-  /* derived constants of D, C, G (DESIGN §2) */
+  /* derived constants of D, C, G (docs/conventions.md §3) */
   const double m1 = m->thigh.mass, a1 = m->thigh.com, i1 = m->thigh.inertia, l1 = m->thigh.length;
   const double m2 = m->shank.mass, a2 = m->shank.com, i2 = m->shank.inertia;
   m->d11 = m1 * a1 * a1 + i1 + m2 * l1 * l1;

@@ -18,7 +18,7 @@ const gdMvtSettings gd_mvt_default_settings = {
 /* ---------------------------------------------------------------- table -- */
 
 /* Table 3 means, [joint][direction][age][sex] with sex M, F; columns
- * C1 C2 C3 C4 C5 C6 B1 k1 B2 k2 (methods.md §3.2). */
+ * C1 C2 C3 C4 C5 C6 B1 k1 B2 k2 (docs/methods.md §3.2). */
 static const gdMvtParams table[GD_MVT_NJOINT][GD_MVT_NDIRECTION][GD_MVT_NAGE][GD_MVT_NSEX] = {
     /* hip */
     {

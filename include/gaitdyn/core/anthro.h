@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* gaitdyn: segment inertial parameters from body mass and height.
  *
- * Two tables (../shared/reference/methods.md §4):
+ * Two tables (docs/methods.md §4):
  *   - Winter (2009), Biomechanics and Motor Control of Human Movement, 4th ed.,
  *     Table 4.1 (mass fraction, com fraction from proximal, radius of gyration
  *     about the com, all as fractions of the segment length) with segment
@@ -12,8 +12,7 @@
  *     (male 1.741 m, female 1.735 m). Radius of gyration for sagittal
  *     (flexion/extension, medio-lateral axis) rotation: the "transverse"
  *     column (thigh 0.329 M / 0.364 F, shank 0.249 / 0.267, foot 0.245 /
- *     0.279), which is the medio-lateral axis (Gurchiek 2018; methods.md §4.2
- *     disagreement 2).
+ *     0.279), which is the medio-lateral axis (Gurchiek 2018; docs/methods.md §4.2).
  *
  * The model's shank carries the foot rigidly (as in the paper):
  *   - Winter: the "foot + leg" row (mass 0.061, com 0.606, ρ 0.416 of the

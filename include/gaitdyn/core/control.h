@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* gaitdyn: knee (and hip/ankle) controllers of the per-sample core.
  *
- * Paper section III (the three-phase swing controller), methods.md §5.1
+ * Paper section III (the three-phase swing controller), docs/methods.md §5.1
  * (the Desai-Geyer / Thatte-Geyer swing-leg logic it comes from), §5.2
  * (finite-state impedance control, Sup/Goldfarb style, two parameter sets),
  * and a low-level PD tracker with torque and torque-rate limits.
@@ -25,13 +25,13 @@
  * and PD).
  *
  * All quantities are SI and all arithmetic is gdReal (types.h), so defining
- * GD_USE_SINGLE gives a float build. Angle convention (DESIGN §2): θt thigh
+ * GD_USE_SINGLE gives a float build. Angle convention (docs/conventions.md §1, §9): θt thigh
  * angle from the downward vertical, forward +; θk = θt + θs knee flexion
  * (0 straight, flexed +); ankle angle dorsiflexion + (plantarflexion −).
  * Every torque is a flexion torque (+ flexes the joint; for the hip + flexes
  * the hip, i.e. swings the thigh forward; for the ankle + dorsiflexes).
  *
- * Leg geometry (DESIGN §3 items 3-4, the corrected eq. 2.10-2.11):
+ * Leg geometry (docs/paper-errata.md §3-§4, the corrected eq. 2.10-2.11):
  *   L  = sqrt(lt² + ls² + 2 lt ls cos θk)                 leg length, hip-ankle
  *   φ  = atan2(ls sin θk, lt + ls cos θk)                  angle at the hip
  *   α  = π/2 − θt + φ                                      leg angle from the
@@ -96,8 +96,8 @@ GD_API gdReal gd_pdtrack_limit(gdPdTrack* p, gdReal tau_desired);
 typedef enum gdCtrlType {
   GD_CTRL_PASSIVE = 0, /* zero command (the damper alone) */
   GD_CTRL_PAPER,       /* paper §III three-phase swing controller */
-  GD_CTRL_GEYER,       /* swing-leg logic of methods.md §5.1 (knee + hip) */
-  GD_CTRL_IMPEDANCE,   /* finite-state impedance, methods.md §5.2 */
+  GD_CTRL_GEYER,       /* swing-leg logic of docs/methods.md §5.1 (knee + hip) */
+  GD_CTRL_IMPEDANCE,   /* finite-state impedance, docs/methods.md §5.2 */
   GD_CTRL_PD,          /* knee PD tracking of a reference in the sample */
   GD_NCTRLTYPE
 } gdCtrlType;
@@ -148,7 +148,7 @@ typedef struct gdCtrlCond {
   gdReal threshold; /* in the signal's SI unit (fraction of BW for LOAD) */
 } gdCtrlCond;
 
-/* Impedance of one joint in one state (methods.md §5.2):
+/* Impedance of one joint in one state (docs/methods.md §5.2):
  *   τ = −k (θ − θe)·[θ < spring_below] − k3 (θ − θc)³·[cubic_below == 0 or θ < θc] − b θ̇ */
 typedef struct gdImpJoint {
   gdReal k;            /* N·m/rad, linear stiffness (>= 0) */
@@ -175,7 +175,7 @@ typedef struct gdImpSettings {
 } gdImpSettings;
 
 /* Parameter set A: "Vanderbilt prosthetic control" as implemented by Thatte
- * & Geyer 2016 (methods.md §5.2), converted from N·m/deg to N·m/rad. "Foot
+ * & Geyer 2016 (docs/methods.md §5.2), converted from N·m/deg to N·m/rad. "Foot
  * unloaded" = load < 0.05 BW and "ground contact with pad compression" =
  * load > 0.10 BW (no pad sensor here; our choice, docs/controller.md). */
 GD_API extern const gdImpSettings gd_imp_set_a;
@@ -217,7 +217,7 @@ typedef struct gdCtrlSettings {
   gdReal b_extend;          /* N·m·s/rad, phase-3 damping be (1.5) */
   gdReal theta_extend;      /* rad, phase-3 knee target θe (5°) */
 
-  /* GEYER swing-leg logic (methods.md §5.1 constants) */
+  /* GEYER swing-leg logic (docs/methods.md §5.1 constants) */
   gdReal rate_delay;        /* s, α̇ reads 0 for this long after toe-off (0.1) */
   gdReal k_h1;              /* N·m·s/rad, hold damping of knee flexion (5.5) */
   gdReal k_h2;              /* N·m·s³/rad³, hold resistance to early extension (5.5) */

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: MIT */
-/* gaitdyn: hydraulic knee damper (paper Table 1: s, b; DESIGN.md §3 item 9).
+/* gaitdyn: hydraulic knee damper (paper Table 1: s, b; docs/paper-errata.md §9,
+ * docs/damper.md).
  *
  * Geometry (docs/damper.md): the damper is pinned at distance s from the
  * knee axis on the thigh and b on the shank. The included angle at the knee

@@ -26,7 +26,7 @@
  * baseline; 160-180 ns when each stage called gd_forward).
  *
  * Damper sign: tau_damper is a knee flexion torque (flexion +) that always
- * opposes θ̇k (include/gaitdyn/damper.h). The net knee torque acting on the
+ * opposes θ̇k (include/gaitdyn/core/damper.h). The net knee torque acting on the
  * leg is tau_knee + tau_damper; Γ = [T1 + τk + τd, τk + τd]. */
 #ifndef GAITDYN_DYNAMICS_H
 #define GAITDYN_DYNAMICS_H
@@ -69,7 +69,7 @@ typedef struct gdData {
 GD_API void gd_data_init(gdData* d);
 
 /* Lagrangian terms at (q, qd, hip_acc) into M, c, g (paper eq. 1.1-1.5,
- * DESIGN.md §2, derived in docs/conventions.md):
+ * derived in docs/conventions.md §3):
  *   M = [ d11            -h cos(θt+θs) ]    c = [ h sin(θt+θs) θ̇s² ]
  *       [ -h cos(θt+θs)   d22          ]        [ h sin(θt+θs) θ̇t² ]
  *   g = [ (m1 a1 + m2 l1) ((g + ay) sin θt + ax cos θt) ]
@@ -85,7 +85,7 @@ GD_API void gd_lagrange(const gdModel* m, gdData* d);
 GD_API void gd_energy(const gdModel* m, const gdData* d, double energy[2]);
 
 /* Passive knee torque of the damper at (q, qd, valve) into tau_damper
- * (damper.c; force laws in include/gaitdyn/damper.h). A valve opening
+ * (damper.c; force laws in include/gaitdyn/core/damper.h). A valve opening
  * outside [min_opening, 1] (or NaN) is clamped for this evaluation and
  * counted as GD_WARN_VALVE; d->valve itself is not changed. */
 GD_API void gd_passive(const gdModel* m, gdData* d);

@@ -7,7 +7,7 @@
  * knee flexion θk = θt + θs. So
  *   knee  = lt (sin θt, −cos θt)
  *   ankle = knee + ls (−sin θs, −cos θs)
- * and in the hip-knee-ankle triangle (DESIGN §3 item 3)
+ * and in the hip-knee-ankle triangle (docs/paper-errata.md §3)
  *   L = sqrt(lt² + ls² + 2 lt ls cos θk)                leg length, hip to ankle
  *   φ = atan2(ls sin θk, lt + ls cos θk)                 angle at the hip, thigh to leg line
  *   ψ = θt − φ                                           leg line from the vertical, forward +
@@ -73,7 +73,7 @@ GD_API void gd_kinematics_triangle(double* length, double* phi, double lt, doubl
 /* Thigh angle θt (rad) that puts the hip-ankle line at leg_line ψ (rad from
  * the downward vertical, forward +; 0 = the paper's "level walking"
  * assumption of a vertical leg line) for a knee flexion knee:
- * θt = ψ + φ(θk) (DESIGN §3 item 6, the sine-rule relation made explicit). */
+ * θt = ψ + φ(θk) (docs/paper-errata.md §6, the sine-rule relation made explicit). */
 GD_API double gd_kinematics_thigh_from_knee(const gdModel* m, double knee, double leg_line);
 
 /* Inverse kinematics: the state q whose ankle is at ankle[2] (m, hip frame),

@@ -102,7 +102,7 @@ typedef struct gdProsthesis {
 GD_API void gd_model_init(gdModel* m);
 
 /* Validate every input field of m and fill the derived constants d11, d22, h,
- * g1, g2 (DESIGN §2: D = [d11, -h cos θk; -h cos θk, d22],
+ * g1, g2 (docs/conventions.md §3: D = [d11, -h cos θk; -h cos θk, d22],
  * C θ̇ = h sin θk [θ̇s², θ̇t²], G = [g1 sin θt, g2 sin θs]). Rejects, with a
  * message naming the field in err (nullable): NaN/Inf anywhere; mass, length
  * or inertia <= 0; com outside [0, length]; gravity <= 0; knee_min >=
@@ -118,7 +118,7 @@ GD_API void gd_model_init(gdModel* m);
 GD_API gdStatus gd_model_finalize(gdModel* m, char* err, size_t err_sz);
 
 /* Fill m (gd_model_init + values + gd_model_finalize) from a named preset:
- *   "paper": the eq. 3.6 constants of the paper (DESIGN §3 item 7):
+ *   "paper": the eq. 3.6 constants of the paper (docs/paper-errata.md §7):
  *     m2 a2² = 0.0804 kg·m², m2 l1 a2 = 0.2553 kg·m², I2 = 0.032 kg·m²,
  *     m2 g a2 = 4.57168 N·m with g = 9.81 m/s², solved exactly for
  *     m2 = 2.70118 kg, a2 = 0.172524 m, l1 = 0.547828 m (the rounded
@@ -153,7 +153,7 @@ GD_API gdStatus gd_model_lump(gdSegment* res, const gdSegment* a, double mb, dou
  * becomes "<previous source>+prosthesis" (e.g. "winter2009+prosthesis"). Errors name the prosthesis field ("prosthesis.foot_mass: ..."). */
 GD_API gdStatus gd_model_prosthesis(gdModel* m, const gdProsthesis* p, char* err, size_t err_sz);
 
-/* ---- io layer (libgaitdyn only, not gaitdyn_core): src/io/model_json.c ----
+/* ---- io layer (libgaitdyn only, not gaitdyn_core): src/io/json/model_json.c ----
  *
  * JSON model file (cJSON). Keys (SI units in the key names; every key of an
  * object must be known, unknown keys are an error so typos do not pass):

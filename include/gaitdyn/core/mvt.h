@@ -20,7 +20,8 @@
  * m body mass (kg), h body height (m). f(0) = 1, f(C4) = 0.75, f(C5) = 0.5,
  * f = 0 at ω_max = 2C4C5/(3C4 − C5) (when 3C4 > C5).
  *
- * ANDERSON'S CONVENTION (inferred from C3 with physiology; methods.md §3.1):
+ * ANDERSON'S CONVENTION (inferred from C3 with physiology; docs/methods.md §3.1,
+ * docs/strength.md §1.1):
  *   θ   hip: flexion +;  knee: flexion +, 0 = full extension;  ankle:
  *       dorsiflexion +, 0 = foot perpendicular to the shank.
  *   ω   positive = concentric, i.e. the joint moves in the direction of the
@@ -112,7 +113,7 @@ typedef struct gdMvtSubject {
   double height; /* m, body height, > 0 */
 } gdMvtSubject;
 
-/* Eccentric branch variants (methods.md §3.1, disagreement 1). */
+/* Eccentric branch variants (docs/strength.md §1.2). */
 typedef enum gdMvtEccentric {
   GD_MVT_ECC_MIRRORED = 0, /* default: |ω| in the fraction, times (1 − C6 ω) (RBDL, ProtoMotions) */
   GD_MVT_ECC_FLOOR,        /* mirrored, but never below isometric: max(f, 1) for ω < 0 */
