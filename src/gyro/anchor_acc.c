@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: absolute segment angles from the accelerometer's gravity
- * direction (include/gaitdyn/anchor.h; derivation in
+ * direction (include/gaitdyn/gyro/anchor.h; derivation in
  * docs/stride-length.md §8). */
 #include "gaitdyn/gyro/anchor.h"
 

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: a gyroscope recording from a CSV or an OpenSim .sto file into a
- * gdGaitInput (analysis layer; see include/gaitdyn/gait.h). Columns are
+ * gdGaitInput (analysis layer; see include/gaitdyn/gyro/gait.h). Columns are
  * recognised by name and unit (CSV, scalar .sto) or by IMU name (OpenSense
  * Vec3 .sto), converted to rad/s, short NaN runs interpolated, uneven
  * timestamps resampled onto a uniform grid (imu.h).

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: stride length and velocity from thigh and shank gyroscopes.
  *
- * See include/gaitdyn/spatial.h and docs/stride-length.md for the
+ * See include/gaitdyn/gyro/spatial.h and docs/stride-length.md for the
  * derivation. Segment "forward angles" ψ are the integrals of the forward
  * rates: ψ_thigh = θt + const, ψ_shank = −θs + const (paper convention). */
 #include "gaitdyn/gyro/spatial.h"
@@ -202,7 +202,7 @@ static void fit_angles(const fit* F, const leg* L, const sig* g, double t, doubl
   *ts = -psi_at(L->ws, L->ps, g, F->hs, F->ms, t) + F->cs;
 }
 
-/* angle φ at the hip between thigh and hip-ankle line (DESIGN §3 item 3) */
+/* angle φ at the hip between thigh and hip-ankle line (docs/paper-errata.md §3) */
 static double hip_phi(double lt, double ls, double knee) {
   return atan2(ls * sin(knee), lt + ls * cos(knee));
 }

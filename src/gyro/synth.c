@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: synthetic walking with exactly known truth (kinematic walker).
  *
- * See include/gaitdyn/synth.h and docs/stride-length.md. The walker is a
+ * See include/gaitdyn/gyro/synth.h and docs/stride-length.md. The walker is a
  * hip path plus two ankle paths; segment angles follow by two-link inverse
  * kinematics, so the stance ankle is stationary and the stride length is
  * v·T by construction. */
@@ -176,7 +176,7 @@ static int ik2(const double h[2], const double c[2], double l1, double l2, doubl
   if (ck < -1.0) ck = -1.0;
   double tk = acos(ck);
   *knee = tk;
-  /* thigh = leg line + hip-triangle angle φ (DESIGN §3 item 3) */
+  /* thigh = leg line + hip-triangle angle φ (docs/paper-errata.md §3) */
   double lam = atan2(rx, -ry);
   double phi = atan2(l2 * sin(tk), l1 + l2 * cos(tk));
   *tt = lam + phi;

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: foot-IMU stride length by zero-velocity-update strapdown
- * integration (include/gaitdyn/zupt.h). */
+ * integration (include/gaitdyn/gyro/zupt.h). */
 #include "gaitdyn/gyro/zupt.h"
 
 #include <math.h>

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: absolute segment angles from a 3-axis accelerometer next to the
- * gyroscope (src/anchor_acc.c; derivation and comparison with the knee and
+ * gyroscope (src/gyro/anchor_acc.c; derivation and comparison with the knee and
  * leg-line anchors of spatial.h: docs/stride-length.md §8).
  *
  * An accelerometer measures the specific force f = a − g_vec (m/s², sensor

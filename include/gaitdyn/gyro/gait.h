@@ -120,7 +120,7 @@ GD_API void gd_gait_free(gdGaitResult* r);
 
 
 /* ------------------------------------------------------------------------
- * Reading a gyroscope recording (src/gait_read.c).
+ * Reading a gyroscope recording (src/gyro/gait_read.c).
  *
  * CSV with units in the column names: `time_s` (uneven timestamps are
  * resampled linearly onto a uniform grid, gd_imu_resample) or no time column
@@ -203,7 +203,7 @@ GD_API gdStatus gd_gait_read_csv(gdGaitRecording* rec, const char* path, const g
 GD_API void gd_gait_recording_free(gdGaitRecording* rec);
 
 /* ------------------------------------------------------------------------
- * OpenSim / OpenSense .sto (src/gait_read.c, read with gd_opensim_read).
+ * OpenSim / OpenSense .sto (src/gyro/gait_read.c, read with gd_opensim_read).
  *
  * 1. IMU angular velocities: a TimeSeriesTableVec3 file as OpenSim's
  *    STOFileAdapter_<SimTK::Vec3> writes it (DelimFileAdapter::extendWrite:

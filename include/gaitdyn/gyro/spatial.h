@@ -4,8 +4,8 @@
  *
  * Paper section V (after Aminian et al. 2002): the leg is a double pendulum
  * hanging from the hip in swing and an inverted double pendulum standing on
- * the ankle in stance. The printed eq. 4.1-4.23 are not derivable (DESIGN §3
- * item 8); docs/stride-length.md derives the geometry used here from first
+ * the ankle in stance. The printed eq. 4.1-4.23 are not derivable
+ * (docs/paper-errata.md §8); docs/stride-length.md derives the geometry used here from first
  * principles and compares the methods on the synthetic walker (synth.h),
  * where the stride length is known exactly.
  *
@@ -34,7 +34,7 @@
  *   - the knee: its flexion θk = θt + θs reaches settings.knee_min (normal
  *     gait: ~5°, near-full extension at terminal swing / heel strike);
  *   - the leg line (hip-ankle, angle λ = θt − φ(θk) from the vertical,
- *     φ = atan2(ls sin θk, lt + ls cos θk), DESIGN §3 item 3): it leans
+ *     φ = atan2(ls sin θk, lt + ls cos θk), docs/paper-errata.md §3): it leans
  *     back at heel strike as far as it leans forward at toe-off,
  *     λ(HS) = −λ(TO) (the stance leg vaults symmetrically over the ankle).
  * The horizontal displacement is insensitive to first order to an error of
@@ -53,7 +53,7 @@ extern "C" {
 /* Stride-length methods (docs/stride-length.md, with their comparison). */
 typedef enum gdStrideMethod {
   GD_STRIDE_AUTO = 0, /* BOTH when the contralateral leg is measured, else FK */
-  GD_STRIDE_CHORD,    /* Aminian/Salarian chord form (methods.md §1.4): per segment and phase
+  GD_STRIDE_CHORD,    /* Aminian/Salarian chord form (docs/methods.md §1.4): per segment and phase
                          2L·sin(|Δθ|/2), summed over thigh and shank, swing + stance */
   GD_STRIDE_FK,       /* one leg, forward kinematics with anchored absolute angles: the hip's
                          advance over this leg's stance foot (inverted double pendulum) from
@@ -73,7 +73,7 @@ typedef struct gdSpatialSettings {
   gdStrideMethod method;  /* GD_STRIDE_AUTO */
   double knee_min;        /* rad, knee flexion at its minimum over the stride, the knee anchor
                              (0.0873 rad = 5°: normative terminal-swing/heel-strike flexion,
-                             methods.md §8, Schwartz 2008: 5.5° at HS) */
+                             docs/methods.md §8, Schwartz 2008: 5.5° at HS) */
   int detrend;            /* 1 = remove the linear angle drift per stride (default); 0 = raw
                              integral (for tests and bias-free input) */
   double max_stride_time; /* s, longer strides are skipped (NaN results) (2.5 s) */

@@ -24,7 +24,7 @@
  * h₀, b and c are solved (bisection) so that the knee flexion is
  * knee_midstance when the hip passes over the stance ankle, never below
  * knee_min, and peaks at swing_knee_peak in swing (normative values,
- * methods.md §8). Stance fraction, speed and cadence are free.
+ * docs/methods.md §8). Stance fraction, speed and cadence are free.
  *
  * Angles follow the paper convention (θt from the downward vertical
  * forward +; θs from the downward vertical backward +; θk = θt + θs).
@@ -92,7 +92,7 @@ typedef struct gdSynthSettings {
   double cadence;            /* steps/min; 0 = auto from the stride length or the speed */
   double stride_length;      /* m; 0 = auto. With speed and cadence both 0-auto, the stride
                                 length follows S = 1.33·(v/1.2)^0.6 m (typical adults,
-                                methods.md §8: 1.44 m at 1.37 m/s) */
+                                docs/methods.md §8: 1.44 m at 1.37 m/s) */
   double thigh_length;       /* m, hip to knee (0.43) */
   double shank_length;       /* m, knee to ankle (0.43) */
   double rate_hz;            /* Hz, sample rate (100) */
@@ -134,7 +134,7 @@ typedef struct gdSynthSettings {
 GD_API extern const gdSynthSettings gd_synth_default_settings;
 
 /* The human-like walker (human_foot = 1, normative knee and foot roll-over,
- * methods.md §8): the built-in trial of `gaitdyn analyze`. Its stance ankle
+ * docs/methods.md §8): the built-in trial of `gaitdyn analyze`. Its stance ankle
  * moves (heel and toe rockers), so spatial.h's pinned-ankle methods are not
  * exact on it. */
 GD_API extern const gdSynthSettings gd_synth_human_settings;
