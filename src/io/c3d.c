@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* gaitdyn: C3D reader (see include/gaitdyn/c3d.h).
+/* gaitdyn: C3D reader (see include/gaitdyn/io/c3d.h).
  *
  * Layout (c3d.org "The C3D File Format User Guide"; cross-checked against the
  * c3d.org sample files): 512-byte blocks; header block (16-bit words: word 1

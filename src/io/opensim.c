@@ -1,5 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* gaitdyn io: OpenSim .mot/.sto files (peers-and-formats.md §3.1).
+/* gaitdyn io: OpenSim .mot/.sto files (the OpenSim documentation's "Storage
+ * (.sto) Files" and "Motion (.mot) Files" pages, and opensim-core's readers;
+ * Delp et al. 2007).
  *
  * Reading follows OpenSim's own tolerant rules: scan to the line that is
  * exactly "endheader" (trimmed); key=value lines (version 1 Storage, and the

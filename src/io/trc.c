@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn io: OpenSim .trc marker trajectories (PathFileType 4,
- * peers-and-formats.md §3.2).
+ * as the OpenSim documentation's "Marker (.trc) Files" page describes it;
+ * Delp et al. 2007).
  *
  * Layout: line 1 "PathFileType 4 (X/Y/Z) file"; lines 2-3 the keys DataRate,
  * CameraRate, NumFrames, NumMarkers, Units, OrigDataRate, OrigDataStartFrame,

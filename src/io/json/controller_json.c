@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* gaitdyn: controller settings from JSON (cJSON), include/gaitdyn/control.h.
+/* gaitdyn: controller settings from JSON (cJSON), include/gaitdyn/core/control.h.
  *
  * Every key carries its unit in its name: angles in degrees ("_deg"), all
  * else SI ("_s", "_hz", "_Nm_per_rad", ...); values are converted to the SI

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* gaitdyn: model parameter files in JSON (cJSON), see include/gaitdyn/model.h.
+/* gaitdyn: model parameter files in JSON (cJSON), see include/gaitdyn/core/model.h.
  *
  * Reading: the file is read whole, parsed by cJSON, every object's keys are
  * checked against the known set (unknown keys are errors, so typos do not
