@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: actuator-demand results as JSON (cJSON), see
- * include/gaitdyn/actuator.h. Units are in the key names; non-finite numbers
+ * include/gaitdyn/trial/actuator.h. Units are in the key names; non-finite numbers
  * become null. cJSON allocates through gdi_malloc. */
 #include <math.h>
 #include <stdlib.h>

@@ -2,7 +2,7 @@
 /* Percent of strength capacity over the gait cycle: inverse-dynamics joint
  * torque over the Anderson et al. 2007 maximum voluntary torque (mvt.c) in the
  * direction of that torque; per-stride peaks and time above thresholds; the
- * curve normalised to 101 points of the gait cycle (methods.md §7). */
+ * curve normalised to 101 points of the gait cycle (docs/methods.md §7). */
 #include <math.h>
 #include <string.h>
 

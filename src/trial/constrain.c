@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: constrained kinematics and the knee-only torque estimate
- * (paper §IV, DESIGN §3 item 6; include/gaitdyn/constrain.h). */
+ * (paper §IV, docs/paper-errata.md §6; include/gaitdyn/trial/constrain.h). */
 #include <math.h>
 #include <string.h>
 

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: sagittal thigh and shank angles from marker trajectories (see
- * include/gaitdyn/markers.h). */
+ * include/gaitdyn/trial/markers.h). */
 #include <ctype.h>
 #include <math.h>
 #include <stdio.h>

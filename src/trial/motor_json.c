@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: motor + gearbox description in JSON (cJSON), see
- * include/gaitdyn/actuator.h. Every error names the file and the key, or the
+ * include/gaitdyn/trial/actuator.h. Every error names the file and the key, or the
  * line and column of a syntax error. cJSON allocates through gdi_malloc. */
 #include <errno.h>
 #include <math.h>

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: offline forward simulation with GSL's adaptive integrators
- * (include/gaitdyn/simulate.h). */
+ * (include/gaitdyn/trial/simulate.h). */
 #include <math.h>
 #include <string.h>
 

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* gaitdyn: closed-loop swing simulation (include/gaitdyn/swing.h).
+/* gaitdyn: closed-loop swing simulation (include/gaitdyn/trial/swing.h).
  *
  * Forward dynamics with the damper (gd_integrate_rk4) + a controller
  * sampled at its own rate (gd_ctrl_step, zero-order hold) + a hip input,

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: whole-trial inverse dynamics: zero-lag low-pass of the angles,
- * finite-difference rates, per-sample gd_inverse (include/gaitdyn/trial.h).
+ * finite-difference rates, per-sample gd_inverse (include/gaitdyn/trial/trial.h).
  * Analysis layer: allocates through gdi_malloc. */
 #include <math.h>
 #include <string.h>

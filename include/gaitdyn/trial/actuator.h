@@ -57,7 +57,7 @@ typedef struct gdMotor {
 /* Validate a motor; GD_ERR_ARG with the field named in err. */
 GD_API gdStatus gd_actuator_motor_check(const gdMotor* m, char* err, size_t err_sz);
 
-/* Read a motor from a JSON object (src/io/motor_json.c, cJSON). Keys:
+/* Read a motor from a JSON object (src/trial/motor_json.c, cJSON). Keys:
  *   "name" (string, optional),
  *   "continuous_torque_Nm", "peak_torque_Nm" (numbers, motor shaft),
  *   "stall_torque_Nm" (optional),
@@ -180,7 +180,7 @@ GD_API const char* gd_actuator_window_str(gdActuatorWindow w);
 GD_API gdStatus gd_actuator_window_parse(const char* text, gdActuatorWindow* out);
 
 /* The results of several trials (one per walking speed) as a JSON document
- * (src/io/actuator_json.c, cJSON), units in the key names:
+ * (src/trial/actuator_json.c, cJSON), units in the key names:
  *   {"joint": joint, "motor": {...} | null,
  *    "trials": [{"label", "speed_m_s", "window", "n_windows", "has_damper",
  *                "windows": [{t0_s, t1_s, peak_torque_Nm, rms_torque_Nm,

@@ -16,7 +16,7 @@
  * given), and the time spent at or above each threshold (25/50/75 % by
  * default), measured on the piecewise-linear percent curve. Across strides:
  * the curve normalised to n_points of the gait cycle (101: 0..100 % inclusive,
- * methods.md §7), mean and sample SD.
+ * docs/methods.md §7), mean and sample SD.
  *
  * Angles are Anderson's (mvt.h): hip flexion +, knee flexion + with 0 = full
  * extension; use gd_mvt_angles_from_segments() to get them from θt, θs.

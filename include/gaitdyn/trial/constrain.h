@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn: constrained kinematics, paper §IV "elimination of joint angle
- * variables" made explicit (DESIGN §3 item 6).
+ * variables" made explicit (docs/paper-errata.md §6).
  *
  * The sine rule in the hip-knee-ankle triangle (paper eq. 3.1-3.5) gives only
  * the angle φ(θk) at the hip between the thigh and the hip-ankle line; a

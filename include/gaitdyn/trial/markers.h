@@ -29,7 +29,7 @@
  * forward vector -x), or on a treadmill (progression < 0.3 m) the mean
  * heel -> toe direction; the segment vectors are projected onto (forward, up).
  *
- * Angles (DESIGN.md §2, radians): θt = thigh from the downward vertical,
+ * Angles (docs/conventions.md §1, radians): θt = thigh from the downward vertical,
  * positive forward (hip flexion); θs = shank from the downward vertical,
  * positive BACKWARD; knee flexion θk = θt + θs.
  *
