@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* gaitdyn control: run a controller (include/gaitdyn/control.h) over
+/* gaitdyn control: run a controller (include/gaitdyn/core/control.h) over
  * recorded sensor data at the controller's own rate, writing its commands. */
 #include <math.h>
 #include <stdio.h>

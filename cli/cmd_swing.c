@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn swing: closed-loop swing simulation, toe-off to heel strike, with
- * the figures a knee engineer tunes by (include/gaitdyn/swing.h). */
+ * the figures a knee engineer tunes by (include/gaitdyn/trial/swing.h). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -2,7 +2,7 @@
 /* gaitdyn CLI: the shared [model] options of every command that needs a leg
  * model.
  *
- *   --model FILE.json                      JSON model file (include/gaitdyn/model.h)
+ *   --model FILE.json                      JSON model file (include/gaitdyn/core/model.h)
  *   --preset NAME                          paper | winter75
  *   --mass KG --height M                   anthropometry (Winter 2009 or de Leva 1996)
  *     [--sex m|f] [--anthro winter|deleva] [--thigh-length M] [--shank-length M]

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* gaitdyn: the main job (analysis layer). See include/gaitdyn/analyze.h.
+/* gaitdyn: the main job (analysis layer). See include/gaitdyn/app/analyze.h.
  *
  * One "leg analysis" turns time + thigh/shank angles of one leg into
  * torques (trial.h), capacity percentages (capacity.h), actuator demand
