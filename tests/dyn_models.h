@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Models and random states shared by the dynamics tests (tests only).
  * The derived constants are filled here from the segment values with the
- * formulas of DESIGN.md §2, independently of gd_model_finalize(). */
+ * formulas of docs/conventions.md §3, independently of gd_model_finalize(). */
 #ifndef GAITDYN_TEST_DYN_MODELS_H
 #define GAITDYN_TEST_DYN_MODELS_H
 
@@ -17,7 +17,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-/* derived constants of DESIGN.md §2 */
+/* derived constants of docs/conventions.md §3 */
 static inline void dyn_fill_derived(gdModel* m) {
   const gdSegment *t = &m->thigh, *s = &m->shank;
   m->d11 = t->mass * t->com * t->com + t->inertia + s->mass * t->length * t->length;

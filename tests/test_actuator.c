@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of actuator demand (src/actuator.c) and its JSON files
- * (src/io/motor_json.c, src/io/actuator_json.c): energy per stride equals
+/* Tests of actuator demand (src/trial/actuator.c) and its JSON files
+ * (src/trial/motor_json.c, src/trial/actuator_json.c): energy per stride equals
  * the integral of power (closed forms), spring and damper work, RMS and peak
  * torque, motor margins, windows, errors, allocation failures. */
 #include <math.h>

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Actuator demand evidence (src/actuator.c): the knee (and hip) of the
+/* Actuator demand evidence (src/trial/actuator.c): the knee (and hip) of the
  * "paper" preset and of a Winter 2009 anthropometric model (75 kg, 1.75 m)
  * walking at 0.8, 1.2 and 1.6 m/s (the synthetic walker, swing window, the
  * angles processed like recorded ones: 6 Hz zero-lag, hip acceleration),

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of src/anthro.c against the test values of methods.md §4 (75 kg,
+/* tests of src/core/anthro.c against the test values of docs/methods.md §4.2 (75 kg,
  * 1.75 m) and the consistency of the lumped shank + foot. */
 #include <math.h>
 #include <string.h>
@@ -16,7 +16,7 @@ static gdSegment seg(gdAnthroTable t, gdSex sex, gdAnthroSegment s) {
   return r;
 }
 
-/* methods.md §4 test values, to their printed rounding */
+/* docs/methods.md §4.2 test values, to their printed rounding */
 static void test_values(void) {
   gdSegment t = seg(GD_ANTHRO_WINTER2009, GD_SEX_MALE, GD_SEG_THIGH);
   GD_CHECK_NEAR(t.mass, 7.50, 0.005);
@@ -37,7 +37,7 @@ static void test_values(void) {
   GD_CHECK_NEAR(ds.mass, 3.25, 0.005);
   GD_CHECK_NEAR(ds.length, 0.436, 0.0005);
   GD_CHECK_NEAR(ds.com, 0.195, 0.0005);
-  /* methods.md prints 0.040 with ρ = 0.255; gaitdyn uses the medio-lateral 0.249 */
+  /* docs/methods.md §4.2: 0.040 with ρ = 0.255; gaitdyn uses the medio-lateral 0.249 */
   GD_CHECK_NEAR(ds.inertia, 0.040 * pow(0.249 / 0.255, 2), 0.0006);
   GD_CHECK_NEAR(ds.inertia, ds.mass * pow(0.249 * ds.length, 2), 1e-15);
   /* Winter is sex-neutral; de Leva is not */

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of percent-of-capacity (src/capacity.c): synthetic trials where the
+/* Tests of percent-of-capacity (src/trial/capacity.c): synthetic trials where the
  * answer is known in closed form (percent, time above thresholds, the
  * 101-point curve with its mean and SD, stance/swing split), error handling
  * and allocation failures. The real-data figures are in test_capacity_data.c. */

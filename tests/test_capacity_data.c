@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Percent of strength capacity on real walking (src/capacity.c + src/mvt.c):
+/* Percent of strength capacity on real walking (src/trial/capacity.c + src/core/mvt.c):
  * GTK treadmill subject 7 (refresults.csv: Winter-style 2D inverse dynamics,
  * moments N·m/kg × 67.2 kg, hip/knee flexion +). Events from the force plate
  * (FP2.ForY > 20 N). Height is not given in the provenance: estimated from the

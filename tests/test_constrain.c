@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of src/constrain.c: the constrained thigh angle and its rates against
+/* tests of src/trial/constrain.c: the constrained thigh angle and its rates against
  * finite differences, exact recovery with the measured leg line, and the
  * knee-only torque estimate against full inverse dynamics on real walking
  * data (GTK treadmill markers: thigh GTRO->LEK, shank LEK->LM; OpenSim

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of src/controller.c and src/pdtrack.c: leg geometry against the
+/* tests of src/core/controller.c and src/core/pdtrack.c: leg geometry against the
  * segment positions, the state transitions of every controller on synthetic
  * inputs, the torque laws, the limiter, rejection of bad settings and
  * determinism; the hip angle φ by the tangent rule against its atan2 form. */
@@ -33,7 +33,7 @@ static void test_leg_geometry(void) {
   for (int i = 0; i < 40; i++) {
     double tt = -0.5 + 0.03 * i, tk = 0.05 * i, rt = 2.0 - 0.1 * i, rk = 3.0 - 0.2 * i;
     double ts = tk - tt;
-    /* ankle from the segment angles (DESIGN §2) */
+    /* ankle from the segment angles (docs/conventions.md §1) */
     double ax = lt * sin(tt) - ls * sin(ts), ay = -lt * cos(tt) - ls * cos(ts);
     double L_ref = sqrt(ax * ax + ay * ay);
     /* leg angle from the horizontal, forward side: the angle of the vector
@@ -202,7 +202,7 @@ static void test_paper_fsm(void) {
   GD_CHECK_EQ_INT(t_active, 100);
 }
 
-/* methods.md §5.1 logic: flexion, hold, stop, extend, and the hip PD */
+/* docs/methods.md §5.1 logic: flexion, hold, stop, extend, and the hip PD */
 static void test_geyer_fsm(void) {
   gdCtrlSettings s = gd_ctrl_default_settings;
   s.type = GD_CTRL_GEYER;

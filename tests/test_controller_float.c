@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* single-precision build of the controller (src/controller.c and
- * src/pdtrack.c compiled with -DGD_USE_SINGLE into this executable, with the
+/* single-precision build of the controller (src/core/controller.c and
+ * src/core/pdtrack.c compiled with -DGD_USE_SINGLE into this executable, with the
  * public names renamed gdf_* so the double library can be linked too)
  * against the double build, over synthetic gait cycles.
  *

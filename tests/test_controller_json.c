@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of src/io/controller_json.c: keys and units into the settings,
+/* tests of src/io/json/controller_json.c: keys and units into the settings,
  * impedance sets by name and in full, and clear rejection (file and key
  * named) of unknown keys, wrong types, out-of-range values, malformed JSON
  * and cross-field violations; the settings stay unchanged on failure. */

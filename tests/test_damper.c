@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/damper.c: geometry (law of cosines, moment arm = dℓ/dθk),
+/* Tests of src/core/damper.c: geometry (law of cosines, moment arm = dℓ/dθk),
  * the force laws by hand, valve clamping, and that the damper never adds
  * energy: τd·θ̇k <= 0 everywhere, and a damped swing loses energy. */
 #include "dyn_models.h"

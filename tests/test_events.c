@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/events.c (offline detector, strides) and src/events_stream.c
+/* Tests of src/gyro/events.c (offline detector, strides) and src/core/events_stream.c
  * (streaming detector): a synthetic shank rate whose extrema (MS peak, HS and
  * TO valleys) are known exactly, with white noise and bias; streaming vs
  * offline agreement and the latency bound; no heap use in the streaming

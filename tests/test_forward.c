@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/forward.c: forward∘inverse round trip, the self-check, known
+/* Tests of src/core/forward.c: forward∘inverse round trip, the self-check, known
  * accelerations, singular and non-finite handling with warnings. */
 #include "dyn_models.h"
 #include "test.h"

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/gait.c: the whole gyroscope pipeline on the synthetic walker
+/* Tests of src/gyro/gait.c: the whole gyroscope pipeline on the synthetic walker
  * (synth.h, exact events and stride time) with 3-axis thigh and shank
  * gyroscopes mounted at arbitrary orientations, out-of-plane motion, noise
  * and bias; with and without standing; errors. */

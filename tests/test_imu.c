@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/imu.c: resampling of uneven time stamps, sagittal axis by
+/* Tests of src/gyro/imu.c: resampling of uneven time stamps, sagittal axis by
  * the band-limited principal direction (arbitrary rotations), its sign,
  * the knee-hinge refinement, bias from still windows and from whole
  * strides, projection. */

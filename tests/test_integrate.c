@@ -1,10 +1,10 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/integrate.c: energy conservation of the undamped double
+/* Tests of src/core/integrate.c: energy conservation of the undamped double
  * pendulum (RK4, 10 s at 1 kHz), the small-angle period of a single pendulum,
  * 4th-order convergence, semi-implicit Euler, failure handling, and that the
  * per-sample dynamics never touch the heap (this program is linked with
  * -Wl,--wrap=malloc,... so every allocation is counted); the inlined sin/cos
- * and atan2 kernels (src/trig_internal.h) against libm, and the fused RK4
+ * and atan2 kernels (src/core/trig_internal.h) against libm, and the fused RK4
  * step against RK4 composed of gd_forward calls. */
 #include "dyn_models.h"
 #include "core/dynamics_internal.h"

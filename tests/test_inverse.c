@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/inverse.c and src/inverse_batch.c: static equilibria, the
+/* Tests of src/core/inverse.c and src/core/inverse_batch.c: static equilibria, the
  * paper's eq. 1.6 with the eq. 3.6 constants on an analytic trajectory, the
  * damper split of the knee torque, and the batch path against the per-sample
  * path. */
@@ -28,7 +28,7 @@ static void test_statics(void) {
 
 /* the `paper` preset's row 2 is eq. 1.6 with the eq. 3.6 constants
  * m2 a2² = 0.0804, m2 l1 a2 = 0.2553, I2 = 0.032, m2 g a2 = 4.57168
- * (DESIGN.md §3 item 7), written out by hand below */
+ * (docs/paper-errata.md §7), written out by hand below */
 static void test_paper_eq_1_6(void) {
   gdModel m;
   char err[256] = "";

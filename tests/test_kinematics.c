@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of src/kinematics.c: analytic poses, analytic rates against finite
+/* tests of src/core/kinematics.c: analytic poses, analytic rates against finite
  * differences, α and ψ against the ankle position, inverse kinematics round
  * trip, angle conversions, and the OpenSim signs on the subject01 left swing. */
 #include <math.h>

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/lagrange.c and src/data.c: D, C·θ̇ and G against the
+/* Tests of src/core/lagrange.c and src/core/data.c: D, C·θ̇ and G against the
  * Lagrangian built independently from centre-of-mass positions, D symmetric
  * positive definite over the whole domain, hip-acceleration pseudo-forces,
  * energy. */
@@ -158,7 +158,7 @@ static void test_velocity_terms(void) {
   }
 }
 
-/* DESIGN.md §2 term by term at one hand-computed state */
+/* docs/conventions.md §3 term by term at one hand-computed state */
 static void test_closed_form(void) {
   gdModel m = dyn_leg_model();
   gdData d;
@@ -224,7 +224,7 @@ static void test_data_init(void) {
   }
 }
 
-/* the model's gd_model_finalize fills the same constants as DESIGN.md §2 */
+/* the model's gd_model_finalize fills the same constants as docs/conventions.md §3 */
 static void test_finalize_constants(void) {
   gdModel m = dyn_leg_model(), f = m;
   char err[256] = "";

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of src/model.c: validation of every field class, derived constants,
+/* tests of src/core/model.c: validation of every field class, derived constants,
  * the paper preset against eq. 3.6's constants, lumping and prostheses. */
 #include <math.h>
 #include <string.h>
@@ -87,7 +87,7 @@ static void test_validation(void) {
   b = o; b.damper.piston_area = NAN; expect_bad(&b, "damper.piston_area");
 }
 
-/* derived constants equal the DESIGN §2 expressions, and D is positive definite */
+/* derived constants equal the docs/conventions.md §3 expressions, and D is positive definite */
 static void test_derived(void) {
   gdModel m;
   valid(&m);
@@ -117,7 +117,7 @@ static void test_paper(void) {
   GD_CHECK_NEAR(m.g2, 4.57168, 1e-12);
   GD_CHECK_NEAR(m.d22, 0.0804 + 0.032, 1e-12);
   GD_CHECK_NEAR(m.gravity, 9.81, 0);
-  /* rounded values of DESIGN §3 item 7 */
+  /* rounded values of docs/paper-errata.md §7 */
   GD_CHECK_NEAR(m.shank.mass, 2.701, 5e-4);
   GD_CHECK_NEAR(m.shank.com, 0.1725, 5e-5);
   GD_CHECK_NEAR(m.thigh.length, 0.5478, 5e-5);

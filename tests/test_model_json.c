@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of src/io/model_json.c: write -> read round trip, each bad-value
+/* tests of src/io/json/model_json.c: write -> read round trip, each bad-value
  * class with a message naming the file and the key, anthropometry and
  * prosthesis sections, allocation failures. */
 #include <math.h>

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of the Anderson 2007 maximum-voluntary-torque model (src/mvt.c):
- * the table's own test values (methods.md §3.2), the algebraic identities of
+/* Tests of the Anderson 2007 maximum-voluntary-torque model (src/core/mvt.c):
+ * the table's own test values (docs/methods.md §3.2), the algebraic identities of
  * every row (f(C4) = 0.75, f(C5) = 0.5, f(ω_max) = 0, continuity at ω = 0),
  * the documented artefacts and the angle/velocity convention mapping. */
 #include <math.h>
@@ -29,7 +29,7 @@ static void isometric_peak(gdMvtJoint j, gdMvtDirection d, double* peak, double*
   }
 }
 
-/* methods.md §3.2 test-value table, young male 75 kg, 1.75 m */
+/* docs/methods.md §3.2 test-value table, young male 75 kg, 1.75 m */
 static void test_table_values(void) {
   static const struct {
     gdMvtJoint j;
@@ -131,7 +131,7 @@ static void test_every_row(void) {
 /* documented artefacts of the eccentric branch */
 static void test_eccentric(void) {
   const gdMvtParams* ke = gd_mvt_params(GD_MVT_KNEE, GD_MVT_EXTENSION, GD_MVT_MALE, GD_MVT_AGE_18_25);
-  /* dip below isometric at slow eccentric speed: f(-1) ≈ 0.90 (methods.md §3.1) */
+  /* dip below isometric at slow eccentric speed: f(-1) ≈ 0.90 (docs/strength.md §1.3) */
   double f1 = gd_mvt_velocity_factor(ke, -1.0, GD_MVT_ECC_MIRRORED);
   GD_CHECK_NEAR(f1, 0.902, 0.002);
   GD_CHECK(gd_mvt_velocity_factor(ke, -1.0, GD_MVT_ECC_FLOOR) == 1.0);

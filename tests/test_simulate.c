@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/simulate.c: GSL's adaptive integration against the
+/* Tests of src/trial/simulate.c: GSL's adaptive integration against the
  * fixed-step RK4 of the core, energy conservation, inputs as functions of
  * time and state, sample times, early stop and every error path. */
 #include "dyn_models.h"

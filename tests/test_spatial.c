@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests of stride length and velocity from thigh/shank gyroscopes
- * (src/spatial.c): pendulum geometry against hand-computed cases, exact
+ * (src/gyro/spatial.c): pendulum geometry against hand-computed cases, exact
  * integration, drift removal on sine + bias + ramp, stride length on the
  * synthetic walker (exact truth) from gyroscope-only input, with realistic
  * sensor errors, with a wrong knee prior and an asymmetric stance, the

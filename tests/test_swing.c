@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of src/swing.c: foot geometry, the energy balance of the closed
+/* tests of src/trial/swing.c: foot geometry, the energy balance of the closed
  * loop, scraping without enough passive flexion and its prevention by the
  * paper's controller, clearance growing with the flexion gain, replay of a
  * recorded hip torque, step-size convergence, determinism and bad settings;

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of the synthetic walker (src/synth.c): self-consistent geometry
+/* tests of the synthetic walker (src/gyro/synth.c): self-consistent geometry
  * (stance ankle stationary, forward kinematics of the angles land on the
  * ankle path), rates and accelerations = derivatives of the angles, events
  * consistent with the phase, knee targets, exact stride length, sensor
@@ -412,7 +412,7 @@ static void test_speeds_and_errors(void) {
 }
 
 /* the human-like walker (gd_synth_human_settings) at 1.2 m/s with the
- * Winter 75 kg / 1.75 m leg: normative kinematics (methods.md §8: knee ~5°
+ * Winter 75 kg / 1.75 m leg: normative kinematics (docs/methods.md §8: knee ~5°
  * at HS, loading peak ~15-20°, swing peak ~60°; thigh range ~40-45°;
  * swing ~40 %), its exact truth (stride length, flat-foot ankle still,
  * derivatives) and a plausible swing hip torque (inverse dynamics with the

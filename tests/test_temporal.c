@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/temporal.c: temporal parameters of two legs from hand-made
+/* Tests of src/gyro/temporal.c: temporal parameters of two legs from hand-made
  * events with known answers, bouts separated by a pause, turn flags from a
  * heading rotation, statistics and asymmetry. */
 #include <math.h>

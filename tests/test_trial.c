@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests of src/trial.c: the whole-trial pipeline against analytic torques,
+/* tests of src/trial/trial.c: the whole-trial pipeline against analytic torques,
  * the paper's eq. 1.6 with the eq. 3.6 constants, filter behaviour, bad input,
  * allocation failures; and real-data evidence (when ../shared/data exists):
  * OpenSim subject01 left swing against OpenSim inverse dynamics, GTK

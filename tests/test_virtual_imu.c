@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Tests of src/virtual_imu.c, and the virtual-gyroscope evidence: thigh and
+/* Tests of src/gyro/virtual_imu.c, and the virtual-gyroscope evidence: thigh and
  * shank angular rate made from real marker data (GTK treadmill 100 Hz,
  * OpenSim subject01_walk1 60 Hz upsampled to 120 Hz, and the C3D gait trials
  * pyCGM2 Walking01, gait-pig-nz and gait-pig), turned by arbitrary

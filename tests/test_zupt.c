@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests for src/zupt.c: stride length of a foot IMU by zero-velocity
+/* tests for src/gyro/zupt.c: stride length of a foot IMU by zero-velocity
  * updates. Exact: a synthetic foot that rests, rolls, lifts, pitches and
  * lands a known distance ahead, in an arbitrary mounting, with and without a
  * gyroscope/accelerometer bias. Real: gaitmap subject 5047's foot IMUs

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # GTK treadmill markers (rawdata.txt, tab separated, m) -> controller sensor CSV:
-# thigh GTRO->LEK, shank LEK->LM (DESIGN §2 angles), ankle = 90° minus the angle
+# thigh GTRO->LEK, shank LEK->LM (docs/conventions.md §1 angles), ankle = 90° minus the angle
 # between the shank (ankle->knee) and the foot (HEE->MT5), dorsiflexion +;
 # load = FP2.ForY (N). Rows with a gap (NaN) in a used marker are skipped.
 BEGIN { FS = "\t"; pi = 3.14159265358979
