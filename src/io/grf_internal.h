@@ -1,0 +1,49 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* gaitdyn io: what the ground reaction force readers share (never installed).
+ *
+ * A reader finds, for each foot, the column sets of the wrenches applied to
+ * it (force, point of application, optional torque or free moment) and hands
+ * them to gdi_grf_build, which checks the time base and the values and makes
+ * the foot's gdGrf: the wrenches added and reduced to a force at the centre
+ * of pressure on the ground plane plus a moment about the vertical. */
+#ifndef GAITDYN_GRF_INTERNAL_H
+#define GAITDYN_GRF_INTERNAL_H
+
+#include "gaitdyn/io/grf_read.h"
+#include "io_internal.h"
+
+/* the columns of one wrench in a table (-1: absent) */
+typedef struct gdiWrench {
+  long f[3];      /* force x, y, z, N, lab frame */
+  long p[3];      /* point of application x, y, z (required) */
+  long m[3];      /* torque x, y, z, N·m (OpenSim torque_identifier), or -1 */
+  long fm;        /* free moment about the vertical through p, N·m, or -1 */
+  double p_scale; /* factor taking the point columns to metres */
+} gdiWrench;
+
+/* an empty wrench (every column -1, p_scale 1) */
+void gdi_wrench_init(gdiWrench* w);
+
+/* Build one foot from nw wrenches of table t (time in column time_col):
+ * up the lab vertical, a wrench counting where its vertical force exceeds
+ * threshold. out receives the series (side, up_axis and source set); on error
+ * it is left empty. Messages name t->source, the line and the column. */
+gdStatus gdi_grf_build(const gdTable* t, size_t time_col, const gdiWrench* w, size_t nw, int up,
+                       double threshold, int side, const char* source, gdGrf* out, char* err,
+                       size_t err_sz);
+
+/* the axis with the largest sum of |force| over the wrenches (2 when none) */
+int gdi_grf_guess_up(const gdTable* t, const gdiWrench* w, size_t nw);
+
+/* check the options (NULL: defaults) into *o: GD_ERR_ARG naming the field */
+gdStatus gdi_grf_options(const gdGrfOptions* in, gdGrfOptions* o, char* err, size_t err_sz);
+
+/* empty both feet (n 0, side -1) */
+void gdi_grf_feet_clear(gdGrf feet[2]);
+
+/* whole file into a new NUL-terminated buffer of at most max bytes:
+ * GD_ERR_IO "path: cannot open: reason", GD_ERR_FORMAT when larger */
+gdStatus gdi_read_whole(const char* path, size_t max, char** data, size_t* size, char* err,
+                        size_t err_sz);
+
+#endif
