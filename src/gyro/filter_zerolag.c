@@ -26,8 +26,8 @@
  * its coefficients and state in registers; the operations are those of
  * gd_filter_step, so the results are identical to calling it per sample.
  * GCC's basic-block vectoriser packs z1 and z2 into one vector register and
- * puts a shuffle on the recursion's critical path (about 25 % slower here),
- * so it is switched off for this function. */
+ * puts a shuffle on the recursion's critical path (measurably slower:
+ * docs/benchmarks.md §7), so it is switched off for this function. */
 #if defined(__GNUC__) && !defined(__clang__)
 __attribute__((optimize("no-tree-slp-vectorize")))
 #endif

@@ -138,7 +138,7 @@ const char* gdi_lskip(const char* s) {
  * like "-0.1635" or "12.25e-3" (what instruments and our writers produce)
  * take this path; everything else (more digits, larger exponents, inf, nan,
  * hex, malformed text) returns 0 and goes to strtod. Why by hand: strtod was
- * a third of the time of reading a gyroscope CSV (callgrind), and a C
+ * much of the time of reading a gyroscope CSV (docs/benchmarks.md §4), and a C
  * library for the fast path is not packaged for Debian; equality with strtod,
  * bit for bit, is tested on random decimals (tests/test_csv). Needs
  * FLT_EVAL_METHOD 0 (no extended-precision double rounding); else off. */

@@ -17,13 +17,14 @@
  * None of these allocates, prints or blocks (tests/test_integrate.c runs them
  * under a malloc-counting shim). Worst-case cost is constant: a few dozen
  * flops and four sin/cos per evaluation, plus two sin/cos, one sqrt and one
- * tanh with a damper; about 60 ns per gd_inverse on the development machine
- * (bench/bench_dynamics.c). gd_integrate_rk4 evaluates its four stages fused
+ * tanh with a damper (bench/bench_dynamics.c measures it; the figures, with
+ * their dates, are in docs/benchmarks.md §1). gd_integrate_rk4 evaluates its
+ * four stages fused
  * (the same equations; sin/cos of θt and θs once per step by an inlined
  * kernel within 1 ulp of libm, rotated to the stages, the knee and damper
- * angles by angle addition; a tanh only below 22 friction speeds): about
- * 90 ns per step of the damperless Winter leg (bench/bench_control.c's
- * baseline; 160-180 ns when each stage called gd_forward).
+ * angles by angle addition; a tanh only below 22 friction speeds), cheaper
+ * than four gd_forward calls (bench/bench_control.c's baseline;
+ * docs/benchmarks.md §1).
  *
  * Damper sign: tau_damper is a knee flexion torque (flexion +) that always
  * opposes θ̇k (include/gaitdyn/core/damper.h). The net knee torque acting on the
