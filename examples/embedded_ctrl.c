@@ -4,18 +4,20 @@
  * Everything lives in static memory: the settings are `const` (they can sit
  * in flash), the controller state is a plain struct (sizeof(gdController)
  * bytes of RAM), and the 1 kHz loop calls gd_ctrl_step once per sample, with
- * no heap, no I/O and constant cost. The controller sources need only libm,
- * so this builds for a microcontroller with a single-precision FPU as
- *
- *   cc -DGD_USE_SINGLE -Iinclude -Isrc examples/embedded_ctrl.c \
- *      src/controller.c src/pdtrack.c src/status.c -lm
- *
- * (examples/CMakeLists.txt builds it that way, as embedded_ctrl_float, and in
- * double precision against the library). On the host, main() below feeds a
- * synthetic swing in place of the sensor interrupt and prints the commands
- * every 20 ms. */
+ * no heap, no I/O and constant cost. The core needs only libm, so this
+ * builds for a microcontroller with a single-precision FPU (GD_USE_SINGLE):
+ * embedded/ links it into a bare-metal Cortex-M4F image, run in QEMU
+ * (docs/embedded.md); examples/CMakeLists.txt builds it on the host in float
+ * (embedded_ctrl_float, against gaitdyn_core_float) and in double against the
+ * library. main() below feeds a synthetic swing in place of the sensor
+ * interrupt and prints the commands every 20 ms. */
 #include <math.h>
+#ifdef GD_BARE_METAL /* the bare-metal image: embedded/'s semihosting console */
+#include "semihost.h"
+#define printf console_printf
+#else
 #include <stdio.h>
+#endif
 
 #include "gaitdyn/core/control.h"
 
@@ -70,6 +72,7 @@ int main(void) {
          (unsigned)sizeof controller, (unsigned)sizeof settings, (unsigned)sizeof(gdReal));
   /* a synthetic swing: toe-off at t = 0, the thigh swings forward while the
    * knee flexes too little on its own, heel strike at 0.45 s */
+  gdReal sum = 0;
   for (int k = 0; k <= 500; k++) {
     const float t = 0.001f * (float)k;
     gdCtrlSample in = {0};
@@ -80,9 +83,12 @@ int main(void) {
     in.load = t > 0.45f ? 600.0f : 0.0f;
     int state = 0;
     const gdReal tau = on_sample(&in, &state);
+    sum += tau;
     if (k % 20 == 0)
       printf("t %.3f s  state %-8s  knee torque %7.2f N·m\n", (double)t, gd_ctrl_state_str(state),
              (double)tau);
   }
+  /* one number for every command of the loop, to compare builds by */
+  printf("mean knee torque over the 501 samples %.5f N·m\n", (double)(sum / 501));
   return 0;
 }
