@@ -84,6 +84,10 @@ awk -v su="$su" '
 echo "   deepest path in the linked image, with newlib (stack.awk on the disassembly):"
 arm-none-eabi-objdump -d --no-show-raw-insn "$elf" >"$build/embedded_ctrl.dis"
 awk -v root=gd_ctrl_step -f "$here/stack.awk" "$build/embedded_ctrl.dis" || fail "stack analysis"
+# newlib's sinf/cosf take __kernel_rem_pio2f (Payne-Hanek reduction) only
+# for |x| > 2^7·π/2 ≈ 201 rad, which no joint angle reaches
+echo "   without newlib's reduction of huge angles (|x| > 201 rad, __kernel_rem_pio2f):"
+awk -v root=gd_ctrl_step -v skip=__kernel_rem_pio2f -f "$here/stack.awk" "$build/embedded_ctrl.dis" | tail -1
 # the disassembly frames are at least the compiler's for every core function
 # in the image (more where it pushes a variadic function's register
 # arguments, which .su leaves out)

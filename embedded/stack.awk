@@ -10,6 +10,7 @@
 # functions too, which have no .su files. Prints the frame of each function
 # on the deepest path and the total; "?" marks an indirect call (blx rN),
 # which this cannot follow, and recursion, which has no bound.
+# -v skip="f g" leaves the functions f and g out (calls to them uncounted).
 
 function nregs(list,    n, i, k, a, b, item) {
   gsub(/[{}]/, "", list)
@@ -34,6 +35,7 @@ function depth(f,    i, c, d, best, via) {
   best = 0; via = ""
   for (i = 1; i <= ncallee[f]; i++) {
     c = callee[f, i]
+    if (c in skipped) continue
     d = depth(c)
     if (d > best || via == "") { best = d; via = c }
   }
@@ -72,6 +74,8 @@ fn != "" && /^ +[0-9a-f]+:\t/ {
   }
 }
 END {
+  ns = split(skip, sk, / +/)
+  for (i = 1; i <= ns; i++) skipped[sk[i]] = 1
   if (!(root in frame)) { print "stack.awk: no function " root > "/dev/stderr"; exit 1 }
   t = depth(root)
   for (f = root; f != ""; f = next_on_path[f])
