@@ -29,8 +29,9 @@ static void field(Out* o, const char* s, size_t len, int width, int left, char p
   for (size_t k = len; left && k < w; k++) put(o, ' ');
 }
 
-/* digits of u in `base` written backwards ending at end; at least `min` */
-static char* utoa(char* end, unsigned long long u, unsigned base, int min) {
+/* digits of u in `base` written backwards ending at end; at least `min`
+ * (32-bit: long and size_t on the target; no 64-bit division linked) */
+static char* utoa(char* end, unsigned long u, unsigned base, int min) {
   char* p = end;
   do {
     *--p = "0123456789abcdef"[u % base];
@@ -147,18 +148,20 @@ int fmt_vsnprintf(char* buf, size_t n, const char* fmt, va_list ap) {
         break;
       case 'd':
       case 'i': {
-        const long long v = lng >= 2 ? va_arg(ap, long long) : lng ? va_arg(ap, long) : va_arg(ap, int);
-        char* p = utoa(end, v < 0 ? 0ull - (unsigned long long)v : (unsigned long long)v, 10, 1);
+        long long v = lng >= 2 ? va_arg(ap, long long) : lng ? va_arg(ap, long) : va_arg(ap, int);
+        if (v > 2147483647LL || v < -2147483647LL) v = 0; /* 64-bit values: not supported */
+        char* p = utoa(end, v < 0 ? 0ul - (unsigned long)v : (unsigned long)v, 10, 1);
         if (v < 0) *--p = '-';
         field(&o, p, (size_t)(end - p), width, left, pad);
         break;
       }
       case 'u':
       case 'x': {
-        const unsigned long long v = lng >= 2 ? va_arg(ap, unsigned long long)
-                                     : lng    ? va_arg(ap, unsigned long)
-                                              : va_arg(ap, unsigned);
-        char* p = utoa(end, v, *f == 'x' ? 16u : 10u, 1);
+        unsigned long long v = lng >= 2 ? va_arg(ap, unsigned long long)
+                               : lng    ? va_arg(ap, unsigned long)
+                                        : va_arg(ap, unsigned);
+        if (v > 0xFFFFFFFFull) v = 0; /* 64-bit values: not supported */
+        char* p = utoa(end, (unsigned long)v, *f == 'x' ? 16u : 10u, 1);
         field(&o, p, (size_t)(end - p), width, left, pad);
         break;
       }

@@ -10,7 +10,8 @@
  *
  * Conversions: %s %c %d %i %u %x %f %g %% with the flags '-' and '0', a
  * width, a precision (.N, for %s the maximum length) and the length
- * modifiers h, l, ll, z. Floating-point values are converted in float (the
+ * modifiers h, l, z; integers of 32 bits (with ll, larger values print as
+ * 0: no 64-bit division is linked). Floating-point values are converted in float (the
  * FPU's precision: about 7 significant digits, %f up to 9 decimals);
  * anything else is copied as written. Always NUL-terminates (if n > 0) and
  * returns the length the whole output would have, as vsnprintf does. */
