@@ -16,7 +16,7 @@
 #include <time.h>
 
 #include "bench_clock.h"
-#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/core/events_stream.h"
 #include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/gyro/virtual_imu.h"
 

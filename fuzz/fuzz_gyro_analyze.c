@@ -36,6 +36,7 @@
 #include <string.h>
 
 #include "fuzz_common.h"
+#include "gaitdyn/core/events_stream.h"
 #include "gaitdyn/gyro/events.h"
 #include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/gyro/spatial.h"

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "gaitdyn/core/events_stream.h"
 #include "gaitdyn/gyro/events.h"
 #include "test.h"
 

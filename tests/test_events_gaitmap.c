@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "gaitdyn/core/events_stream.h"
 #include "gaitdyn/gyro/events.h"
 #include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/gyro/imu.h"

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "gaitdyn/core/events_stream.h"
 #include "gaitdyn/gyro/events.h"
 #include "gaitdyn/gyro/imu.h"
 #include "gaitdyn/gyro/virtual_imu.h"

@@ -9,7 +9,7 @@
  * delay. */
 #include <math.h>
 
-#include "gaitdyn/gyro/events.h"
+#include "gaitdyn/core/events_stream.h"
 #include "gaitdyn/core/filter.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
