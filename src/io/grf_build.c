@@ -26,7 +26,7 @@ const gdGrfOptions gd_grf_default_options = {20.0, -1};
 void gdi_wrench_init(gdiWrench* w) {
   for (int k = 0; k < 3; k++) w->f[k] = w->p[k] = w->m[k] = -1;
   w->fm = -1;
-  w->p_scale = 1.0;
+  w->f_scale = w->p_scale = w->m_scale = 1.0;
 }
 
 void gdi_grf_feet_clear(gdGrf feet[2]) {
@@ -50,8 +50,8 @@ int gdi_grf_guess_up(const gdTable* t, const gdiWrench* w, size_t nw) {
   double sum[3] = {0, 0, 0};
   for (size_t k = 0; k < nw; k++)
     for (int a = 0; a < 3; a++)
-      for (size_t i = 0; i < t->nrows; i++) {
-        double v = t->col[w[k].f[a]].v[i];
+      for (size_t i = 0; w[k].f[a] >= 0 && i < t->nrows; i++) {
+        double v = t->col[w[k].f[a]].v[i] * w[k].f_scale;
         if (isfinite(v)) sum[a] += fabs(v);
       }
   int up = 2;
@@ -108,18 +108,22 @@ static gdStatus bad_value(const gdTable* t, long c, size_t i, double fu, char* e
                   w, c + 1, t->col[c].name, isnan(x) ? "NaN" : "infinite", fu);
 }
 
-/* one wrench at row i: F, P (m), T (N·m); GD_ERR_NONFINITE names the column */
-static gdStatus wrench_at(const gdTable* t, const gdiWrench* w, size_t i, int up, double F[3], double P[3],
+/* force of a wrench at row i, N */
+static void force_at(const gdTable* t, const gdiWrench* w, size_t i, double F[3]) {
+  for (int a = 0; a < 3; a++) F[a] = val(t, w->f[a], i) * w->f_scale;
+}
+
+/* point (m) and torque (N·m) of a wrench at row i; GD_ERR_NONFINITE names the column */
+static gdStatus wrench_at(const gdTable* t, const gdiWrench* w, size_t i, int up, const double F[3], double P[3],
                           double T[3], char* err, size_t err_sz) {
   for (int a = 0; a < 3; a++) {
-    F[a] = val(t, w->f[a], i);
     P[a] = val(t, w->p[a], i) * w->p_scale;
-    T[a] = val(t, w->m[a], i);
+    T[a] = val(t, w->m[a], i) * w->m_scale;
     if (!isfinite(P[a])) return bad_value(t, w->p[a], i, F[up], err, err_sz);
     if (!isfinite(T[a])) return bad_value(t, w->m[a], i, F[up], err, err_sz);
   }
   if (w->fm >= 0) {
-    double fm = t->col[w->fm].v[i];
+    double fm = t->col[w->fm].v[i] * w->m_scale;
     if (!isfinite(fm)) return bad_value(t, w->fm, i, F[up], err, err_sz);
     T[up] += fm;
   }
@@ -141,7 +145,7 @@ static gdStatus sample(const gdTable* t, const gdiWrench* w, size_t nw, int up, 
   F[0] = F[1] = F[2] = 0;
   for (size_t k = 0; k < nw; k++) {
     double Fi[3], Pi[3], Ti[3], r[3], c[3];
-    for (int a = 0; a < 3; a++) Fi[a] = t->col[w[k].f[a]].v[i];
+    force_at(t, &w[k], i, Fi);
     if (!(Fi[up] > thr)) continue;
     GD_TRY(wrench_at(t, &w[k], i, up, Fi, Pi, Ti, err, err_sz));
     if (!loaded) memcpy(Q0, Pi, sizeof Q0);
@@ -181,12 +185,17 @@ gdStatus gdi_grf_build(const gdTable* t, size_t time_col, const gdiWrench* w, si
   memset(out, 0, sizeof *out);
   out->side = -1;
   GD_RETURN_IF(up < 0 || up > 2 || nw == 0, GD_ERR_ARG, err, err_sz, "gdi_grf_build: bad arguments");
+  for (size_t k = 0; k < nw; k++)
+    GD_RETURN_IF(w[k].f[up] < 0 || w[k].f[up] >= (long)t->ncols, GD_ERR_ARG, err, err_sz,
+                 "gdi_grf_build: wrench %zu has no vertical force column", k);
   double t0 = 0, rate = 0;
   GD_TRY(uniform_time(t, time_col, &t0, &rate, err, err_sz));
   /* forces finite everywhere (they decide where the foot is loaded) */
   for (size_t k = 0; k < nw; k++) {
-    size_t cols[3] = {(size_t)w[k].f[0], (size_t)w[k].f[1], (size_t)w[k].f[2]};
-    GD_TRY(gd_table_check_finite(t, cols, 3, err, err_sz));
+    size_t cols[3], nc = 0;
+    for (int a = 0; a < 3; a++)
+      if (w[k].f[a] >= 0) cols[nc++] = (size_t)w[k].f[a];
+    GD_TRY(gd_table_check_finite(t, cols, nc, err, err_sz));
   }
   int torque = nw > 1;
   for (size_t k = 0; k < nw; k++) torque |= w[k].m[0] >= 0 || w[k].fm >= 0;

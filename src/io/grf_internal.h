@@ -12,16 +12,20 @@
 #include "gaitdyn/io/grf_read.h"
 #include "io_internal.h"
 
-/* the columns of one wrench in a table (-1: absent) */
+/* the columns of one wrench in a table; -1: absent, read as 0 (the vertical
+ * force column is required). A moment about the lab origin is a wrench with
+ * no point columns (the origin) and that moment as its torque. */
 typedef struct gdiWrench {
-  long f[3];      /* force x, y, z, N, lab frame */
-  long p[3];      /* point of application x, y, z (required) */
-  long m[3];      /* torque x, y, z, N·m (OpenSim torque_identifier), or -1 */
-  long fm;        /* free moment about the vertical through p, N·m, or -1 */
-  double p_scale; /* factor taking the point columns to metres */
+  long f[3];      /* force x, y, z, lab frame */
+  long p[3];      /* point of application x, y, z */
+  long m[3];      /* torque x, y, z (OpenSim torque_identifier, or a moment about the origin) */
+  long fm;        /* free moment about the vertical through p */
+  double f_scale; /* factor taking the force columns to N */
+  double p_scale; /* factor taking the point columns to m */
+  double m_scale; /* factor taking the torque and free moment columns to N·m */
 } gdiWrench;
 
-/* an empty wrench (every column -1, p_scale 1) */
+/* an empty wrench (every column -1, scales 1) */
 void gdi_wrench_init(gdiWrench* w);
 
 /* Build one foot from nw wrenches of table t (time in column time_col):

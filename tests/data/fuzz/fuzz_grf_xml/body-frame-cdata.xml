@@ -1,0 +1,1 @@
+<ExternalLoads><objects><ExternalForce name="r"><applied_to_body><![CDATA[calcn_r]]></applied_to_body><force_expressed_in_body>calcn_r</force_expressed_in_body><force_identifier>ground_force_v</force_identifier><point_identifier>ground_force_p</point_identifier></ExternalForce></objects></ExternalLoads>

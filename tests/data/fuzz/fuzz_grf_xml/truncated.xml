@@ -1,0 +1,1 @@
+<ExternalLoads><objects><ExternalForce name="r"><applied_to_body>calcn_r</applied_to_body><force_identifier>ground_force_v</force_identifier><point_identifier>ground_fo
