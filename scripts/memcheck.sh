@@ -27,11 +27,12 @@ exec valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=definit
   "$PWD/$build/cli/gaitdyn" "\$@"
 WRAP
 chmod +x "$wrap"
-# the enormous-file hostile tests shrink under valgrind (tests/cli/hostile.inc)
+# the enormous-file hostile tests shrink under valgrind (tests/cli/lib/hostile.inc)
 export GD_HOSTILE_BIG_MB=${GD_HOSTILE_BIG_MB:-2}
 pass=0 fail=0 skip=0
-for t in tests/cli/*.sh; do
-  case $t in */run.sh|*/common.sh) continue ;; esac
+# tests/cli/<command>/<name>.sh; lib/ holds helpers only
+for t in tests/cli/*/*.sh; do
+  case $t in tests/cli/lib/*) continue ;; esac
   name=$(basename "$t" .sh)
   if [ ${#patterns[@]} -gt 0 ]; then
     hit=0

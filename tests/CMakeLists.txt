@@ -101,10 +101,12 @@ if(GD_BUILD_CLI)
   set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 LABELS "browser")
 endif()
 
-# golden CLI tests: tests/cli/<name>.sh (+ .exit, .stdout.glob), run by run.sh
+# golden CLI tests: tests/cli/<command>/<name>.sh (+ .exit, .stdout.glob,
+# .stderr.glob), run by run.sh as cli_<name>; tests/cli/lib holds helpers only
 if(GD_BUILD_CLI)
-  file(GLOB GD_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
-  list(REMOVE_ITEM GD_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/common.sh)
+  file(GLOB_RECURSE GD_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+  list(REMOVE_ITEM GD_CLI_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.sh)
+  list(FILTER GD_CLI_TESTS EXCLUDE REGEX "/cli/lib/")
   foreach(t ${GD_CLI_TESTS})
     get_filename_component(n ${t} NAME_WE)
     add_test(NAME cli_${n} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.sh ${t} $<TARGET_FILE:gaitdyn> ${GD_SHARED_DATA_DIR})

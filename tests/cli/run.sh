@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Golden CLI test runner: run.sh TEST.sh GAITDYN_BINARY SHARED_DATA_DIR
+# The tests live in one folder per command, tests/cli/<command>/<name>.sh
+# (hostile_<command>_* inputs with their command); helpers sourced or run by
+# the tests of one folder sit beside them, those of several folders in lib/
+# (hostile.inc, gyro_gen.awk). ctest names each test cli_<name>.
 # Runs TEST.sh with $GAITDYN, $DATA and a fresh $TMP; compares the exit code
 # with TEST.sh.exit (default 0) and requires every line of TEST.sh.stdout.glob
 # (and .stderr.glob) to match some line of stdout (stderr) as a shell glob.

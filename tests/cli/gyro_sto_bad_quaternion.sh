@@ -1,6 +1,0 @@
-# SPDX-License-Identifier: GPL-3.0-or-later
-# hostile .sto for gaitdyn gyro: IMU orientations (DataType=Quaternion) instead of angular velocities (tests/cli/gyro_sto.inc):
-# a message naming the file (and line/column), exit 1, no output left behind
-. "$(dirname "$0")/gyro_sto.inc"
-awk -v dur=10 -f "$D/gyro_gen.awk" | awk -v dtype=Quaternion -f "$D/gyro_sto.awk" > in.sto
-s_run in.sto

@@ -1,6 +1,0 @@
-# SPDX-License-Identifier: GPL-3.0-or-later
-# hostile input for gaitdyn info: a table whose last row is cut: a message naming the file (and line), exit 1
-. "$(dirname "$0")/hostile.inc"
-awk 'BEGIN { print "time_s,thigh_angle_deg,shank_angle_deg"; for (i = 0; i < 600; i++) { t = i / 100; printf "%.2f,%.4f,%.4f\n", t, 20 * sin(5.712 * t), 30 + 30 * sin(5.712 * t - 1) } }' > valid.csv
-h_table truncated shank_angle_deg valid.csv in.csv
-"$GAITDYN" info in.csv

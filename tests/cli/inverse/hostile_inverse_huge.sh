@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# hostile input for gaitdyn inverse: 1e308 in a data column (tests/cli/lib/hostile.inc):
+# a message naming the file (and line/column), exit 1, no output left behind
+. "$(dirname "$0")/../lib/hostile.inc"
+awk 'BEGIN { print "time_s,thigh_angle_deg,shank_angle_deg"; for (i = 0; i < 600; i++) { t = i / 100; printf "%.2f,%.4f,%.4f\n", t, 20 * sin(5.712 * t), 30 + 30 * sin(5.712 * t - 1) } }' > valid.csv
+h_table huge shank_angle_deg valid.csv in.csv
+"$GAITDYN" inverse in.csv -o out.csv
+rc=$?
+h_none out.csv
+exit $rc
