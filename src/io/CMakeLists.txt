@@ -11,6 +11,7 @@ gd_layer(io SOURCES
   grf_build.c
   grf_opensim.c
   grf_read.c
+  grf_table.c
   io.c
   lines.c
   opensim.c

@@ -340,33 +340,20 @@ void gd_markers_free(gdMarkerAngles* a) {
   a->n = 0;
 }
 
-gdStatus gd_markers_angles(const gdTable* t, const gdMarkerSettings* s, gdMarkerAngles* out, char* err,
-                           size_t err_sz) {
-  if (!t || !out) return gdi_errf(err, err_sz, GD_ERR_ARG, "gd_markers_angles: NULL argument");
-  memset(out, 0, sizeof *out);
-  for (int w = 0; w < GD_NWARNING; w++) out->warning[w].last_index = -1;
-  if (!s) s = &gd_markers_default_settings;
+static const char* const TIME_NAMES[] = {"time_s", "time", "TimeStamp", "Time", NULL};
+
+/* hip, knee and ankle of one leg (n x 3, m, gaps filled) and the lab's
+ * vertical and forward direction; the names used, the axes and the filled
+ * count go into info */
+static gdStatus leg_points(const gdTable* t, const gdMarkerSettings* s, const double* tm, double* hip, double* kne,
+                           double* ank, gdMarkerAngles* out, char* err, size_t err_sz) {
   const char* src = t->source ? t->source : "markers";
   char side = s->side == GD_MARKERS_LEFT ? 'L' : 'R';
   const char* sidename = side == 'L' ? "left" : "right";
   size_t n = t->nrows;
-  GD_RETURN_IF(n < 2, GD_ERR_NODATA, err, err_sz, "%s: %zu samples (need at least 2)", src, n);
-  static const char* const tnames[] = {"time_s", "time", "TimeStamp", "Time", NULL};
-  long tc = gd_table_find_any(t, tnames);
-  GD_RETURN_IF(tc < 0, GD_ERR_FORMAT, err, err_sz, "%s: no time column (expected time_s, time or TimeStamp)", src);
-  const double* tm = t->col[tc].v;
   double max_gap = s->max_gap > 0 ? s->max_gap : 0;
   double lm = s->length_to_m;
-
   gdStatus st = GD_OK;
-  double* hip = gdi_malloc(3 * n * sizeof(double));
-  double* kne = gdi_malloc(3 * n * sizeof(double));
-  double* ank = gdi_malloc(3 * n * sizeof(double));
-  double* tmp = gdi_malloc(3 * n * sizeof(double));
-  if (!hip || !kne || !ank || !tmp) {
-    st = gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", src);
-    goto done;
-  }
 
   /* hip: named marker, joint-centre names, Harrington, trochanter */
   {
@@ -513,6 +500,40 @@ gdStatus gd_markers_angles(const gdTable* t, const gdMarkerSettings* s, gdMarker
     }
     memcpy(out->forward, f, sizeof f);
   }
+  return GD_OK;
+nomem:
+  return gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", src);
+done:
+  return st;
+}
+
+gdStatus gd_markers_angles(const gdTable* t, const gdMarkerSettings* s, gdMarkerAngles* out, char* err,
+                           size_t err_sz) {
+  if (!t || !out) return gdi_errf(err, err_sz, GD_ERR_ARG, "gd_markers_angles: NULL argument");
+  memset(out, 0, sizeof *out);
+  for (int w = 0; w < GD_NWARNING; w++) out->warning[w].last_index = -1;
+  if (!s) s = &gd_markers_default_settings;
+  const char* src = t->source ? t->source : "markers";
+  char side = s->side == GD_MARKERS_LEFT ? 'L' : 'R';
+  const char* sidename = side == 'L' ? "left" : "right";
+  size_t n = t->nrows;
+  GD_RETURN_IF(n < 2, GD_ERR_NODATA, err, err_sz, "%s: %zu samples (need at least 2)", src, n);
+  long tc = gd_table_find_any(t, TIME_NAMES);
+  GD_RETURN_IF(tc < 0, GD_ERR_FORMAT, err, err_sz, "%s: no time column (expected time_s, time or TimeStamp)", src);
+  const double* tm = t->col[tc].v;
+
+  gdStatus st = GD_OK;
+  double* hip = gdi_malloc(3 * n * sizeof(double));
+  double* kne = gdi_malloc(3 * n * sizeof(double));
+  double* ank = gdi_malloc(3 * n * sizeof(double));
+  double* tmp = gdi_malloc(3 * n * sizeof(double));
+  if (!hip || !kne || !ank || !tmp) {
+    st = gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", src);
+    goto done;
+  }
+
+  st = leg_points(t, s, tm, hip, kne, ank, out, err, err_sz);
+  if (st != GD_OK) goto done;
 
   /* angles in the (forward, up) plane: θt = atan2(d.f, -d.u) for d = knee -
    * hip; θs = atan2(-e.f, -e.u) for e = ankle - knee (backward positive) */
@@ -557,6 +578,97 @@ done:
   gdi_free(ank);
   gdi_free(tmp);
   if (st != GD_OK) gd_markers_free(out);
+  return st;
+}
+
+/* ------------------------------------------------------------------------ */
+/* sagittal points */
+
+void gd_markers_points_free(gdMarkerPoints* p) {
+  if (!p) return;
+  gdi_free(p->time);
+  for (int k = 0; k < GD_NPOINT; k++) gdi_free(p->p[k]);
+  memset(p, 0, sizeof *p);
+}
+
+/* heel or toe: the given name or the first default present */
+static int foot_point(const gdTable* t, const char* given, const char* const* pats, char side, double lm, mk* m,
+                      char* used, size_t used_sz) {
+  if (!given) return first_of(t, pats, side, lm, m, used, used_sz);
+  snprintf(used, used_sz, "%s", given);
+  return find_marker(t, given, lm, m);
+}
+
+gdStatus gd_markers_points(const gdTable* t, const gdMarkerSettings* s, const char* heel, const char* toe,
+                           gdMarkerPoints* out, char* err, size_t err_sz) {
+  if (!t || !out) return gdi_errf(err, err_sz, GD_ERR_ARG, "gd_markers_points: NULL argument");
+  memset(out, 0, sizeof *out);
+  if (!s) s = &gd_markers_default_settings;
+  const char* src = t->source ? t->source : "markers";
+  char side = s->side == GD_MARKERS_LEFT ? 'L' : 'R';
+  size_t n = t->nrows;
+  GD_RETURN_IF(n < 2, GD_ERR_NODATA, err, err_sz, "%s: %zu samples (need at least 2)", src, n);
+  long tc = gd_table_find_any(t, TIME_NAMES);
+  GD_RETURN_IF(tc < 0, GD_ERR_FORMAT, err, err_sz, "%s: no time column (expected time_s, time or TimeStamp)", src);
+  gdMarkerAngles info;
+  memset(&info, 0, sizeof info);
+  double* xyz = gdi_malloc(3 * n * GD_NPOINT * sizeof(double));
+  out->time = gdi_malloc(n * sizeof(double));
+  gdStatus st = GD_OK;
+  for (int k = 0; k < GD_NPOINT; k++) {
+    out->p[k] = gdi_malloc(2 * n * sizeof(double));
+    if (!out->p[k]) st = GD_ERR_NOMEM;
+  }
+  if (!xyz || !out->time || st != GD_OK) {
+    st = gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", src);
+    goto done;
+  }
+  out->n = n;
+  memcpy(out->time, t->col[tc].v, n * sizeof(double));
+  st = leg_points(t, s, out->time, xyz, xyz + 3 * n, xyz + 6 * n, &info, err, err_sz);
+  if (st != GD_OK) goto done;
+  {
+    const char* given[2] = {heel, toe};
+    const char* const* pats[2] = {HEEL_NAMES, TOE_NAMES};
+    for (int k = 0; k < 2; k++) {
+      mk m;
+      char* used = out->name[GD_POINT_HEEL + k];
+      if (!foot_point(t, given[k], pats[k], side, s->length_to_m, &m, used, sizeof out->name[0])) {
+        char tried[400] = "";
+        if (given[k]) snprintf(tried, sizeof tried, "%s", given[k]);
+        else list_tried(tried, sizeof tried, pats[k], side);
+        st = gdi_errf(err, err_sz, GD_ERR_NODATA, "%s: no %s marker for the %s leg (tried %s)", src,
+                      k ? "toe" : "heel", side == 'L' ? "left" : "right", tried);
+        goto done;
+      }
+      st = joint_mean(t, &m, NULL, out->time, s->max_gap > 0 ? s->max_gap : 0, xyz + 3 * n * (size_t)(3 + k),
+                      &info.filled);
+      if (st != GD_OK) {
+        st = gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", src);
+        goto done;
+      }
+    }
+  }
+  snprintf(out->name[GD_POINT_HIP], sizeof out->name[0], "%s", info.hip_name);
+  snprintf(out->name[GD_POINT_KNEE], sizeof out->name[0], "%s", info.knee_name);
+  snprintf(out->name[GD_POINT_ANKLE], sizeof out->name[0], "%s", info.ankle_name);
+  out->up_axis = info.up_axis;
+  out->up_sign = info.up_sign;
+  memcpy(out->forward, info.forward, sizeof out->forward);
+  out->filled = info.filled;
+  {
+    double u[3] = {0, 0, 0};
+    u[info.up_axis] = info.up_sign;
+    for (int k = 0; k < GD_NPOINT; k++)
+      for (size_t i = 0; i < n; i++) {
+        const double* x = xyz + 3 * n * (size_t)k + 3 * i;
+        out->p[k][2 * i] = dot3(x, info.forward);
+        out->p[k][2 * i + 1] = dot3(x, u);
+      }
+  }
+done:
+  gdi_free(xyz);
+  if (st != GD_OK) gd_markers_points_free(out);
   return st;
 }
 

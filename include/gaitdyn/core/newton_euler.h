@@ -58,7 +58,7 @@ typedef enum gdNeJointId {
 
 /* One rigid segment at one instant (lab frame). */
 typedef struct gdNeSegment {
-  double mass;       /* kg, > 0 */
+  double mass;       /* kg, >= 0 */
   double inertia;    /* kg·m², about the centre of mass (sagittal axis), >= 0 */
   double com[2];     /* m, centre of mass (x forward, y up) */
   double com_acc[2]; /* m/s², linear acceleration of the centre of mass */

@@ -100,6 +100,33 @@ GD_API gdStatus gd_markers_angles(const gdTable* t, const gdMarkerSettings* s, g
 /* Free the arrays of a (the struct itself is the caller's). NULL accepted. */
 GD_API void gd_markers_free(gdMarkerAngles* a);
 
+/* Points of one leg in the sagittal plane, for segment kinetics. */
+typedef enum gdMarkerPoint {
+  GD_POINT_HIP = 0, GD_POINT_KNEE, GD_POINT_ANKLE, GD_POINT_HEEL, GD_POINT_TOE, GD_NPOINT
+} gdMarkerPoint;
+
+typedef struct gdMarkerPoints {
+  size_t n;                  /* samples */
+  double* time;              /* s (n) */
+  double* p[GD_NPOINT];      /* m, n x 2: (forward, up) coordinates in the lab, NaN where missing */
+  char name[GD_NPOINT][64];  /* markers used */
+  int up_axis, up_sign;      /* lab vertical used */
+  double forward[3];         /* unit forward direction in the lab frame */
+  long filled;               /* marker samples filled by interpolation */
+} gdMarkerPoints;
+
+/* Hip, knee, ankle (found, gap-filled and oriented exactly as by
+ * gd_markers_angles), heel and toe (heel, toe: marker names, NULL = the
+ * defaults RHEE, R.Heel, RHEEL, RCAL / RTOE, R.Toe.Tip, RMT5, RFMH, RMT2,
+ * RTOE2 with the side's letter) projected on (forward, up). The origin stays
+ * the lab's. Errors as gd_markers_angles (GD_ERR_NODATA names a missing heel
+ * or toe). On success out owns its arrays (gd_markers_points_free). */
+GD_API gdStatus gd_markers_points(const gdTable* t, const gdMarkerSettings* s, const char* heel, const char* toe,
+                                  gdMarkerPoints* out, char* err, size_t err_sz);
+
+/* Free the arrays of p (NULL accepted) and zero it. */
+GD_API void gd_markers_points_free(gdMarkerPoints* p);
+
 /* Virtual marker from a rigid cluster (CAST technique): in the static table,
  * the mean of the points targets[0..ntargets-1] (e.g. the lateral and medial
  * knee markers) is expressed in the frame of three cluster markers
