@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Benchmark of reading a gyroscope CSV: 1 h at 100 Hz, 4 sensors × 3 axes
  * (time_s with 5 decimals, rates in deg/s with 4, as instruments and
- * tests/cli/gyro_gen.awk write them; ~40 MB), written to a temporary file.
+ * tests/cli/lib/gyro_gen.awk write them; ~40 MB), written to a temporary file.
  * Baselines in the same run: the bytes read and split at newlines (the I/O
  * floor), and strtod over every field (the libc number floor). Then the
  * number parser of the text readers (gdi_parse_number: Clinger's fast path,

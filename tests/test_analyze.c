@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* tests for src/app/analyze.c: the progress the main job reports. The outputs
- * themselves are checked by the CLI tests (tests/cli/analyze_*.sh). */
+ * themselves are checked by the CLI tests (tests/cli/analyze/). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
