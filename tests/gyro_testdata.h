@@ -12,7 +12,7 @@
 
 #include "gaitdyn/io/c3d.h"
 #include "gaitdyn/gyro/events.h"
-#include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "gaitdyn/trial/markers.h"
 #include "gaitdyn/gyro/virtual_imu.h"
 

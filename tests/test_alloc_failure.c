@@ -10,7 +10,7 @@
 #include "gaitdyn/app/analyze.h"
 #include "gaitdyn/io/c3d.h"
 #include "gaitdyn/trial/capacity.h"
-#include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/io/io.h"
 #include "gaitdyn/core/model.h"

@@ -12,6 +12,7 @@
 
 #include "gaitdyn/trial/capacity.h"
 #include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "gaitdyn/io/io.h"
 #include "test.h"
 

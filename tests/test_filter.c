@@ -3,6 +3,7 @@
  * magnitude at known frequencies, zero phase, steady-state starts, exactness
  * of the three-point derivative on quadratics with uneven spacing. */
 #include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "core/internal.h"
 #include "test.h"
 

@@ -9,6 +9,7 @@
 
 #include "gaitdyn/io/c3d.h"
 #include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "gaitdyn/io/io.h"
 #include "gaitdyn/gyro/synth.h"
 #include "core/internal.h"

@@ -11,6 +11,7 @@
 #include "gaitdyn/core/anthro.h"
 #include "gaitdyn/core/dynamics.h"
 #include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "gaitdyn/io/io.h"
 #include "gaitdyn/core/kinematics.h"
 #include "gaitdyn/core/model.h"

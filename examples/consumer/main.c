@@ -2,7 +2,7 @@
 /* Smallest program against an installed gaitdyn: low-pass a noisy signal
  * with the zero-lag Butterworth and report the residual. Exit 0 on success. */
 #include <gaitdyn/gaitdyn.h>
-#include <gaitdyn/core/filter.h>
+#include <gaitdyn/gyro/filter_zerolag.h>
 #include <math.h>
 #include <stdio.h>
 

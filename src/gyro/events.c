@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "gaitdyn/gyro/events.h"
-#include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "events_internal.h"
 #include "core/internal.h"
 

@@ -19,6 +19,7 @@
 #include <stddef.h>
 
 #include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "core/internal.h"
 
 /* run f over n samples in[i·d] into out[i·d] (d = +1 or −1, out may equal

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "imu_internal.h"
 #include "core/internal.h"
 

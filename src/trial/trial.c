@@ -7,6 +7,7 @@
 
 #include "gaitdyn/core/dynamics.h"
 #include "gaitdyn/core/filter.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "gaitdyn/core/kinematics.h"
 #include "gaitdyn/trial/trial.h"
 #include "core/internal.h"

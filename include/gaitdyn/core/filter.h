@@ -1,12 +1,13 @@
 /* SPDX-License-Identifier: MIT */
-/* gaitdyn: Butterworth filters (causal per-sample and zero-lag offline) and
- * numerical differentiation.
+/* gaitdyn: causal Butterworth filters, the design cut-off of a zero-lag run
+ * and numerical differentiation (core layer: libm only, no heap).
  *
  * Causal filters are cascades of second-order sections (gdBiquad, transposed
  * direct form II) in a caller-owned gdFilter: no heap, O(order) per sample.
- * The zero-lag offline filter runs the same design forward and backward
- * (Winter 2009): the magnitude is squared, so the design cut-off is corrected
- * by C = (2^(1/2) − 1)^(1/4) = 0.802 for a low-pass (1/C for a high-pass) so
+ * The zero-lag offline filter (gd_filter_zerolag, gaitdyn/gyro/filter_zerolag.h)
+ * runs the same design forward and backward (Winter 2009): the magnitude is
+ * squared, so the design cut-off is corrected (gd_filter_zerolag_cutoff) by
+ * C = (2^(1/2) − 1)^(1/4) = 0.802 for a low-pass (1/C for a high-pass) so
  * that the −3 dB point of the two passes lands on the requested cut-off. */
 #ifndef GAITDYN_FILTER_H
 #define GAITDYN_FILTER_H
@@ -59,15 +60,6 @@ GD_API double gd_filter_gain(const gdFilter* f, double freq_hz, double rate_hz);
  * f_design = fs/π · atan(ω). Returns a value < rate_hz/2. */
 GD_API double gd_filter_zerolag_cutoff(gdFilterType type, int order, double cutoff_hz,
                                        double rate_hz);
-
-/* Zero-lag filter of x[n] into y[n] (y may equal x): an order-N Butterworth
- * designed with gd_filter_zerolag_cutoff(), run forward then backward. The
- * ends are padded by odd reflection (3·(order+1)... up to n−1 samples) and the
- * state is started in steady state, so ends have no step transient. Needs
- * n >= 2; allocates a scratch buffer of 2·pad doubles (gdi_malloc).
- * Returns GD_ERR_NONFINITE if x holds NaN/Inf. */
-GD_API gdStatus gd_filter_zerolag(double* y, const double* x, size_t n, gdFilterType type,
-                                  int order, double cutoff_hz, double rate_hz);
 
 /* Derivative dx/dt of samples x at times t (strictly increasing, uneven
  * spacing allowed) into res[n] (res must not alias x): second-order
