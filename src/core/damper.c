@@ -5,6 +5,7 @@
 
 #include "gaitdyn/core/damper.h"
 #include "gaitdyn/core/dynamics.h"
+#include "internal.h"
 
 /* defaults: docs/damper.md gives the source (or the estimate) of each value */
 const gdDamper gd_damper_default = {
@@ -89,9 +90,6 @@ void gd_passive(const gdModel* m, gdData* d) {
   }
   /* an opening outside [min_opening, 1] is clamped and counted */
   const double u = clamp_opening(dp, d->valve);
-  if (u != d->valve) {
-    d->warning[GD_WARN_VALVE].count++;
-    d->warning[GD_WARN_VALVE].last_index = d->index;
-  }
+  if (u != d->valve) gdi_warning(d->warning, GD_WARN_VALVE, d->index);
   d->tau_damper = gd_damper_torque(dp, d->q[0] + d->q[1], d->qd[0] + d->qd[1], u);
 }

@@ -3,10 +3,11 @@
 #include <string.h>
 
 #include "gaitdyn/core/dynamics.h"
+#include "internal.h"
 
 /* reset the data to a hanging, resting leg with the valve fully open */
 void gd_data_init(gdData* d) {
   memset(d, 0, sizeof *d);
   d->valve = 1.0;
-  for (int i = 0; i < GD_NWARNING; i++) d->warning[i].last_index = -1;
+  gdi_warnings_clear(d->warning);
 }

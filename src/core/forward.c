@@ -4,12 +4,7 @@
 #include <math.h>
 
 #include "gaitdyn/core/dynamics.h"
-
-/* count a warning at the current index */
-static void warn(gdData* d, gdWarning w) {
-  d->warning[w].count++;
-  d->warning[w].last_index = d->index;
-}
+#include "internal.h"
 
 /*---------------------------------------------------------------- forward */
 
@@ -19,7 +14,7 @@ gdStatus gd_forward(const gdModel* m, gdData* d) {
   if (!isfinite(d->q[0]) || !isfinite(d->q[1]) || !isfinite(d->qd[0]) || !isfinite(d->qd[1]) ||
       !isfinite(d->tau_hip) || !isfinite(d->tau_knee) || !isfinite(d->hip_acc[0]) ||
       !isfinite(d->hip_acc[1])) {
-    warn(d, GD_WARN_NONFINITE);
+    gdi_warning(d->warning, GD_WARN_NONFINITE, d->index);
     return GD_ERR_NONFINITE;
   }
 
@@ -36,13 +31,13 @@ gdStatus gd_forward(const gdModel* m, gdData* d) {
   const double* M = d->M;
   const double det = M[0] * M[3] - M[1] * M[2];
   if (!(det > 1e-12 * fabs(M[0] * M[3]))) {
-    warn(d, isfinite(det) ? GD_WARN_SINGULAR : GD_WARN_NONFINITE);
+    gdi_warning(d->warning, isfinite(det) ? GD_WARN_SINGULAR : GD_WARN_NONFINITE, d->index);
     return isfinite(det) ? GD_ERR_SINGULAR : GD_ERR_NONFINITE;
   }
   const double a0 = (M[3] * r0 - M[1] * r1) / det;
   const double a1 = (M[0] * r1 - M[2] * r0) / det;
   if (!isfinite(a0) || !isfinite(a1)) {
-    warn(d, GD_WARN_NONFINITE);
+    gdi_warning(d->warning, GD_WARN_NONFINITE, d->index);
     return GD_ERR_NONFINITE;
   }
   d->qdd[0] = a0;

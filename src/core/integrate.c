@@ -6,19 +6,14 @@
 #include "gaitdyn/core/damper.h"
 #include "gaitdyn/core/dynamics.h"
 #include "dynamics_internal.h"
-
-/* count a warning at the current index */
-static void warn(gdData* d, gdWarning w) {
-  d->warning[w].count++;
-  d->warning[w].last_index = d->index;
-}
+#include "internal.h"
 
 /* the new state's knee against the model's valid range (numerical health is
  * data: counted, never an error) */
 static void knee_check(const gdModel* m, gdData* d) {
   const double k = d->q[0] + d->q[1];
-  if (k < m->knee_min || k > m->knee_max) warn(d, GD_WARN_KNEE_RANGE);
-  if (k < 0.0) warn(d, GD_WARN_HYPEREXTENSION);
+  if (k < m->knee_min || k > m->knee_max) gdi_warning(d->warning, GD_WARN_KNEE_RANGE, d->index);
+  if (k < 0.0) gdi_warning(d->warning, GD_WARN_HYPEREXTENSION, d->index);
 }
 
 /* validate the step length */
@@ -50,9 +45,6 @@ typedef struct rk4Const {
   double kf;                 /* N/(m/s) (viscous) or N/(m/s)² (orifice) */
   double fric;               /* N, seal friction (0 = off) */
 } rk4Const;
-
-/* count a warning at the current index */
-#define WARN(d, w) ((d)->warning[w].count++, (d)->warning[w].last_index = (d)->index)
 
 /* finite test of four values: x − x is 0 for every finite x, NaN for NaN and ±Inf */
 #define FINITE4(a, b, c, e) (((a) - (a)) + ((b) - (b)) + ((c) - (c)) + ((e) - (e)) == 0.0)
@@ -87,7 +79,8 @@ static GDI_ALWAYS_INLINE gdStatus stage(const rk4Const* k, gdData* d, const doub
   /* gd_passive: τd = F(r θ̇k) r, r = s b sin γ / ℓ, ℓ² = s² + b² − 2 s b cos γ */
   double td = 0.0;
   if (k->law != GD_DAMPER_NONE) {
-    if (k->valve_clamped && (out || FINITE4(q[0], q[1], qd[0], qd[1]))) WARN(d, GD_WARN_VALVE);
+    if (k->valve_clamped && (out || FINITE4(q[0], q[1], qd[0], qd[1])))
+      gdi_warning(d->warning, GD_WARN_VALVE, d->index);
     const double cg = k->cb * ck - k->sb * sk, sg = k->sb * ck + k->cb * sk;
     const double l2 = k->s2b2 - k->sb2 * cg;
     const double l = l2 > 0.0 ? sqrt(l2) : 0.0;
@@ -120,13 +113,13 @@ static GDI_ALWAYS_INLINE gdStatus stage(const rk4Const* k, gdData* d, const doub
     out->tau_damper = td;
   }
   if (!(det > k->det_min)) {
-    WARN(d, isfinite(det) ? GD_WARN_SINGULAR : GD_WARN_NONFINITE);
+    gdi_warning(d->warning, isfinite(det) ? GD_WARN_SINGULAR : GD_WARN_NONFINITE, d->index);
     return isfinite(det) ? GD_ERR_SINGULAR : GD_ERR_NONFINITE;
   }
   const double a0 = (k->d22 * r0 - m12 * r1) / det;
   const double a1 = (k->d11 * r1 - m12 * r0) / det;
   if (!(a0 - a0 + (a1 - a1) == 0.0)) { /* NaN or Inf */
-    WARN(d, GD_WARN_NONFINITE);
+    gdi_warning(d->warning, GD_WARN_NONFINITE, d->index);
     return GD_ERR_NONFINITE;
   }
   qdd[0] = a0, qdd[1] = a1;
@@ -164,7 +157,7 @@ gdStatus gdi_integrate_rk4_sc(const gdModel* m, gdData* d, double dt, const doub
   /* the held inputs must be finite (gd_forward's test, once) */
   if (!FINITE4(d->tau_hip, d->tau_knee, d->hip_acc[0], d->hip_acc[1]) ||
       !FINITE4(d->q[0], d->q[1], d->qd[0], d->qd[1])) {
-    WARN(d, GD_WARN_NONFINITE);
+    gdi_warning(d->warning, GD_WARN_NONFINITE, d->index);
     return GD_ERR_NONFINITE;
   }
 
@@ -235,7 +228,7 @@ gdStatus gdi_integrate_rk4_sc(const gdModel* m, gdData* d, double dt, const doub
     vn[i] = v0[i] + h6 * (k1a[i] + 2.0 * k2a[i] + 2.0 * k3a[i] + k4a[i]);
   }
   if (!FINITE4(qn[0], qn[1], vn[0], vn[1])) {
-    WARN(d, GD_WARN_NONFINITE);
+    gdi_warning(d->warning, GD_WARN_NONFINITE, d->index);
     return GD_ERR_NONFINITE;
   }
   d->q[0] = qn[0], d->q[1] = qn[1];
@@ -270,7 +263,7 @@ gdStatus gd_integrate_euler(const gdModel* m, gdData* d, double dt) {
   const double v0 = d->qd[0] + dt * d->qdd[0], v1 = d->qd[1] + dt * d->qdd[1];
   const double p0 = d->q[0] + dt * v0, p1 = d->q[1] + dt * v1;
   if (!isfinite(v0) || !isfinite(v1) || !isfinite(p0) || !isfinite(p1)) {
-    warn(d, GD_WARN_NONFINITE);
+    gdi_warning(d->warning, GD_WARN_NONFINITE, d->index);
     return GD_ERR_NONFINITE;
   }
   d->qd[0] = v0, d->qd[1] = v1;

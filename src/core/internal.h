@@ -6,6 +6,7 @@
  *   Implemented in src/io/alloc.c, the lowest layer that allocates: nothing in
  *   the core calls them (tests/layers.sh checks the core's symbols).
  * - gdi_errf: formats "what" into a caller's optional error buffer.
+ * - gdi_warning/gdi_warning_add/gdi_warnings_clear: the warning counters.
  * - GD_RETURN_IF / GD_TRY: early-return helpers. */
 #ifndef GAITDYN_INTERNAL_H
 #define GAITDYN_INTERNAL_H
@@ -32,6 +33,31 @@ long gdi_alloc_outstanding(void);
 __attribute__((format(printf, 4, 5)))
 #endif
 gdStatus gdi_errf(char* err, size_t err_sz, gdStatus s, const char* fmt, ...);
+
+/* numerical-health warnings: stat is a gdWarningStat[GD_NWARNING] record
+ * (gdData, gdTrial, ...). Inline and allocation-free: the per-sample
+ * dynamics count with them. */
+
+/* count one warning w at index (sample or step) */
+static inline void gdi_warning(gdWarningStat* stat, gdWarning w, long index) {
+  stat[w].count++;
+  stat[w].last_index = index;
+}
+
+/* add n warnings w whose last was at index (n <= 0: nothing); merges records */
+static inline void gdi_warning_add(gdWarningStat* stat, gdWarning w, long n, long index) {
+  if (n <= 0) return;
+  stat[w].count += n;
+  if (index > stat[w].last_index) stat[w].last_index = index;
+}
+
+/* a record without warnings: counts 0, last indices -1 */
+static inline void gdi_warnings_clear(gdWarningStat* stat) {
+  for (int w = 0; w < GD_NWARNING; w++) {
+    stat[w].count = 0;
+    stat[w].last_index = -1;
+  }
+}
 
 /* return status s with a message when cond holds */
 #define GD_RETURN_IF(cond, s, err, err_sz, ...)          \

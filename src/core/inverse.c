@@ -5,12 +5,7 @@
 #include <math.h>
 
 #include "gaitdyn/core/dynamics.h"
-
-/* count a warning at the current index */
-static void warn(gdData* d, gdWarning w) {
-  d->warning[w].count++;
-  d->warning[w].last_index = d->index;
-}
+#include "internal.h"
 
 /*---------------------------------------------------------------- inverse */
 
@@ -20,14 +15,15 @@ gdStatus gd_inverse(const gdModel* m, gdData* d) {
   if (!isfinite(d->q[0]) || !isfinite(d->q[1]) || !isfinite(d->qd[0]) || !isfinite(d->qd[1]) ||
       !isfinite(d->qdd[0]) || !isfinite(d->qdd[1]) || !isfinite(d->hip_acc[0]) ||
       !isfinite(d->hip_acc[1])) {
-    warn(d, GD_WARN_NONFINITE);
+    gdi_warning(d->warning, GD_WARN_NONFINITE, d->index);
     return GD_ERR_NONFINITE;
   }
 
   /* the knee against the model's valid range: counted, never an error */
   const double knee = d->q[0] + d->q[1];
-  if (knee < m->knee_min || knee > m->knee_max) warn(d, GD_WARN_KNEE_RANGE);
-  if (knee < 0.0) warn(d, GD_WARN_HYPEREXTENSION);
+  if (knee < m->knee_min || knee > m->knee_max)
+    gdi_warning(d->warning, GD_WARN_KNEE_RANGE, d->index);
+  if (knee < 0.0) gdi_warning(d->warning, GD_WARN_HYPEREXTENSION, d->index);
 
   /* the stages */
   gd_lagrange(m, d);
@@ -41,7 +37,7 @@ gdStatus gd_inverse(const gdModel* m, gdData* d) {
   const double tk = G1 - d->tau_damper;
   const double th = G0 - G1;
   if (!isfinite(tk) || !isfinite(th)) {
-    warn(d, GD_WARN_NONFINITE);
+    gdi_warning(d->warning, GD_WARN_NONFINITE, d->index);
     return GD_ERR_NONFINITE;
   }
   d->tau_hip = th;

@@ -511,7 +511,7 @@ gdStatus gd_markers_angles(const gdTable* t, const gdMarkerSettings* s, gdMarker
                            size_t err_sz) {
   if (!t || !out) return gdi_errf(err, err_sz, GD_ERR_ARG, "gd_markers_angles: NULL argument");
   memset(out, 0, sizeof *out);
-  for (int w = 0; w < GD_NWARNING; w++) out->warning[w].last_index = -1;
+  gdi_warnings_clear(out->warning);
   if (!s) s = &gd_markers_default_settings;
   const char* src = t->source ? t->source : "markers";
   char side = s->side == GD_MARKERS_LEFT ? 'L' : 'R';
@@ -564,10 +564,7 @@ gdStatus gd_markers_angles(const gdTable* t, const gdMarkerSettings* s, gdMarker
                   src, sidename);
     goto done;
   }
-  if (out->filled) {
-    out->warning[GD_WARN_GAP].count = out->filled;
-    out->warning[GD_WARN_GAP].last_index = (long)n - 1;
-  }
+  gdi_warning_add(out->warning, GD_WARN_GAP, out->filled, (long)n - 1);
   st = GD_OK;
   goto done;
 nomem:

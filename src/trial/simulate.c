@@ -134,8 +134,7 @@ static gdStatus run(simctx* c, gsl_odeiv2_driver* drv, gdData* d, gdSimSample* o
       if (c->failure != GD_OK) {
         if (rc != GSL_EBADFUNC) {
           const gdWarning w = c->failure == GD_ERR_SINGULAR ? GD_WARN_SINGULAR : GD_WARN_NONFINITE;
-          c->d.warning[w].count++;
-          c->d.warning[w].last_index = (long)k;
+          gdi_warning(c->d.warning, w, (long)k);
         }
         return c->failure;
       }
@@ -143,8 +142,7 @@ static gdStatus run(simctx* c, gsl_odeiv2_driver* drv, gdData* d, gdSimSample* o
     }
     /* non-finite states never enter the output */
     if (!isfinite(y[0]) || !isfinite(y[1]) || !isfinite(y[2]) || !isfinite(y[3])) {
-      c->d.warning[GD_WARN_NONFINITE].count++;
-      c->d.warning[GD_WARN_NONFINITE].last_index = (long)k;
+      gdi_warning(c->d.warning, GD_WARN_NONFINITE, (long)k);
       return GD_ERR_NONFINITE;
     }
     /* the sample: inputs and accelerations at the exact output time */

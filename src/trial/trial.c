@@ -27,7 +27,7 @@ void gd_trial_free(gdTrial* t) {
                          &t->tau_damper, &t->hip_acc_x, &t->hip_acc_y};
   for (int i = 0; i < NARRAYS; i++) gdi_free(*a[i]);
   memset(t, 0, sizeof *t);
-  for (int i = 0; i < GD_NWARNING; i++) t->warning[i].last_index = -1;
+  gdi_warnings_clear(t->warning);
 }
 
 /* allocate the n-sample arrays of t */
@@ -41,12 +41,6 @@ static gdStatus alloc_trial(gdTrial* t, size_t n) {
   }
   t->n = n;
   return GD_OK;
-}
-
-/* count a warning at sample i */
-static void warn(gdTrial* t, gdWarning w, size_t i) {
-  t->warning[w].count++;
-  t->warning[w].last_index = (long)i;
 }
 
 /* inputs finite, time strictly increasing, sampling uniform enough */
@@ -172,7 +166,7 @@ gdStatus gd_trial_inverse(gdTrial* res, const gdModel* m, const gdTrialSettings*
                           const gdTrialInputs* in, char* err, size_t err_sz) {
   GD_RETURN_IF(!res, GD_ERR_ARG, err, err_sz, "trial: NULL result");
   memset(res, 0, sizeof *res);
-  for (int i = 0; i < GD_NWARNING; i++) res->warning[i].last_index = -1;
+  gdi_warnings_clear(res->warning);
   GD_RETURN_IF(!m || !time || !qt || !qs, GD_ERR_ARG, err, err_sz, "trial: NULL argument");
   if (!s) s = &gd_trial_default_settings;
   GD_RETURN_IF(!isfinite(s->cutoff_hz) || s->cutoff_hz < 0.0, GD_ERR_ARG, err, err_sz,
@@ -241,17 +235,13 @@ gdStatus gd_trial_inverse(gdTrial* res, const gdModel* m, const gdTrialSettings*
     res->tau_damper[i] = d.tau_damper;
     /* knee range and edge warnings */
     if (res->knee[i] < m->knee_min || res->knee[i] > m->knee_max)
-      warn(res, GD_WARN_KNEE_RANGE, i);
-    if (res->knee[i] < 0.0) warn(res, GD_WARN_HYPEREXTENSION, i);
-    if (i < 2 || i + 2 >= n) warn(res, GD_WARN_EDGE, i);
+      gdi_warning(res->warning, GD_WARN_KNEE_RANGE, (long)i);
+    if (res->knee[i] < 0.0) gdi_warning(res->warning, GD_WARN_HYPEREXTENSION, (long)i);
+    if (i < 2 || i + 2 >= n) gdi_warning(res->warning, GD_WARN_EDGE, (long)i);
   }
   /* warnings of the dynamics (valve clamping, ...) */
-  for (int w = 0; w < GD_NWARNING; w++) {
-    if (d.warning[w].count == 0) continue;
-    res->warning[w].count += d.warning[w].count;
-    if (d.warning[w].last_index > res->warning[w].last_index)
-      res->warning[w].last_index = d.warning[w].last_index;
-  }
+  for (int w = 0; w < GD_NWARNING; w++)
+    gdi_warning_add(res->warning, (gdWarning)w, d.warning[w].count, d.warning[w].last_index);
   return GD_OK;
 }
 
