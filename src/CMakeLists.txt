@@ -1,5 +1,5 @@
 # The library, one folder per layer; each layer sees only the layers below it
-# (tests/layers.sh checks the includes and the symbols):
+# (tests/layers/layers.sh checks the includes and the symbols):
 #   core   model, dynamics, controllers, causal filters, streaming detector,
 #          strength model. libm only, no heap per sample, builds for a
 #          microcontroller: libgaitdyn-core, gaitdyn::core.

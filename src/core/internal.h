@@ -4,7 +4,7 @@
  * - gdi_malloc/gdi_calloc/gdi_realloc/gdi_free: the one allocation choke
  *   point of the offline layers; tests count allocations and inject failures.
  *   Implemented in src/io/alloc.c, the lowest layer that allocates: nothing in
- *   the core calls them (tests/layers.sh checks the core's symbols).
+ *   the core calls them (tests/layers/layers.sh checks the core's symbols).
  * - gdi_errf: formats "what" into a caller's optional error buffer.
  * - gdi_warning/gdi_warning_add/gdi_warnings_clear: the warning counters.
  * - GD_RETURN_IF / GD_TRY: early-return helpers. */
