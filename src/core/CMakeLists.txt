@@ -12,6 +12,7 @@ gd_layer(core SOURCES
   inverse.c
   inverse_batch.c
   kinematics.c
+  knee_step.c
   lagrange.c
   model.c
   mvt.c

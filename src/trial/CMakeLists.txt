@@ -11,5 +11,8 @@ gd_layer(trial SOURCES
   motor_json.c
   simulate.c
   swing.c
+  swing_prescribed.c
   trial.c
+  tune.c
+  tune_read.c
   DEPS PkgConfig::GSL PkgConfig::CJSON)
