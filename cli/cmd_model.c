@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/io/model_json.h"
 #include "model_args.h"
 
 #define CMD "gaitdyn model"

@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "gaitdyn/core/control.h"
+#include "gaitdyn/io/controller_json.h"
 #include "gaitdyn/io/io.h"
 #include "gaitdyn/core/model.h"
 #include "gaitdyn/trial/swing.h"

@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "gaitdyn/core/anthro.h"
+#include "gaitdyn/io/model_json.h"
 
 const char gd_cli_model_help[] =
     "model (default: Winter 2009, 75 kg, 1.75 m, male):\n"

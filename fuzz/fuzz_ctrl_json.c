@@ -6,6 +6,7 @@
 
 #include "fuzz_common.h"
 #include "gaitdyn/core/control.h"
+#include "gaitdyn/io/controller_json.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   /* the parser takes NUL-terminated text */

@@ -5,6 +5,7 @@
 
 #include "fuzz_common.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/io/model_json.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   gdModel m, n;

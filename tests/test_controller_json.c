@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "gaitdyn/core/control.h"
+#include "gaitdyn/io/controller_json.h"
 #include "test.h"
 
 #define DEG 0.017453292519943295

@@ -23,6 +23,8 @@
 #include "gaitdyn/trial/swing.h"
 #include "gaitdyn/trial/constrain.h"
 #include "gaitdyn/io/io.h"
+#include "gaitdyn/io/model_json.h"
+#include "gaitdyn/io/controller_json.h"
 #include "gaitdyn/io/c3d.h"
 #include "gaitdyn/trial/markers.h"
 #include "gaitdyn/gyro/imu.h"

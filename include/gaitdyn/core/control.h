@@ -318,23 +318,6 @@ GD_API gdStatus gd_ctrl_step(gdController* c, const gdCtrlSample* in, gdCtrlComm
 GD_API void gd_ctrl_leg(gdReal lt, gdReal ls, gdReal theta_t, gdReal rate_t, gdReal theta_k,
                         gdReal rate_k, gdReal* length, gdReal* alpha, gdReal* alpha_rate);
 
-/* ------------------------------------------------------------------------ */
-/* settings from JSON (io/controller_json.c; offline layer, uses cJSON)     */
-
-/* Read controller settings from a JSON file: start from *s as given (e.g.
- * gd_ctrl_default_settings) and overwrite the keys present. Angles are given
- * in degrees in keys ending "_deg", everything else in SI with the unit in
- * the key name (docs/controller.md lists every key). Unknown keys, wrong
- * types, out-of-range values and failed gd_ctrl_check are rejected with
- * "FILE: key 'KEY': what is expected" in err (nullable): GD_ERR_IO when the
- * file cannot be read, GD_ERR_FORMAT for bad JSON (with line:column),
- * GD_ERR_ARG for bad values. On failure *s is unchanged. */
-GD_API gdStatus gd_ctrl_load_json(gdCtrlSettings* s, const char* path, char* err, size_t err_sz);
-
-/* Same from a NUL-terminated JSON text; name is used in messages. */
-GD_API gdStatus gd_ctrl_parse_json(gdCtrlSettings* s, const char* text, const char* name,
-                                   char* err, size_t err_sz);
-
 #ifdef __cplusplus
 }
 #endif

@@ -8,9 +8,9 @@
  *
  * A gdModel is a plain struct (no heap) so it can live in static memory on a
  * microcontroller. Fill it (by hand, from a preset, from anthropometry or from
- * a JSON file), then call gd_model_finalize() once: it validates every value
- * and computes the derived constants. Afterwards treat it as immutable and
- * pass it as const gdModel*. */
+ * a JSON file: gaitdyn/io/model_json.h), then call gd_model_finalize() once:
+ * it validates every value and computes the derived constants. Afterwards
+ * treat it as immutable and pass it as const gdModel*. */
 #ifndef GAITDYN_MODEL_H
 #define GAITDYN_MODEL_H
 
@@ -152,55 +152,6 @@ GD_API gdStatus gd_model_lump(gdSegment* res, const gdSegment* a, double mb, dou
  * and finalize m. The thigh, gravity, damper and knee range are kept; source
  * becomes "<previous source>+prosthesis" (e.g. "winter2009+prosthesis"). Errors name the prosthesis field ("prosthesis.foot_mass: ..."). */
 GD_API gdStatus gd_model_prosthesis(gdModel* m, const gdProsthesis* p, char* err, size_t err_sz);
-
-/* ---- io layer (libgaitdyn only, not gaitdyn_core): src/io/json/model_json.c ----
- *
- * JSON model file (cJSON). Keys (SI units in the key names; every key of an
- * object must be known, unknown keys are an error so typos do not pass):
- *   "name": string (optional), "source": string (optional, default "json"),
- *   "gravity_m_s2": number (optional, default 9.81),
- *   "knee_min_deg", "knee_max_deg": numbers (optional, default -10 / 140),
- *   "thigh": {"mass_kg", "length_m", "com_from_proximal_m", "inertia_about_com_kgm2"},
- *   "shank": {... the same four keys, shank with the foot rigidly attached ...},
- *   or instead of "thigh"/"shank" (not both):
- *   "anthropometry": {"body_mass_kg", "height_m", "sex": "m"|"f" (default m),
- *                     "table": "winter"|"deleva" (default winter),
- *                     "thigh_length_m", "shank_length_m" (optional, measured)},
- *   "prosthesis": {"shank": {four segment keys}, "foot": {"mass_kg",
- *                  "com_below_ankle_m", "inertia_about_com_kgm2"}} (optional,
- *                  replaces the shank after the above),
- *   "damper": {"law": "none"|"viscous"|"orifice", "s_m", "b_m", "beta_deg",
- *              "viscous_N_s_m", "piston_area_m2", "orifice_area_m2",
- *              "discharge_coefficient", "density_kg_m3", "friction_N",
- *              "min_opening"} (optional; the keys the law needs are required).
- * Errors go to err as "<path>: <key>: <what>" (e.g. "model.json: thigh.mass_kg:
- * missing"; "model.json:3:14: JSON syntax error" for a parse error) and the
- * model is finalized (validation messages carry the file name too).
- * Returns GD_ERR_IO (cannot read), GD_ERR_FORMAT (syntax, missing/unknown key,
- * wrong type), GD_ERR_MODEL (a value fails validation), GD_ERR_NOMEM.
- * The JSON functions set cJSON's global allocation hooks for the duration of
- * the call (gaitdyn's allocator, then cJSON's defaults): do not call them
- * concurrently with other cJSON users in other threads. */
-GD_API gdStatus gd_model_load_json(gdModel* m, const char* path, char* err, size_t err_sz);
-
-/* Parse a model from JSON text (len bytes; the text need not be
- * NUL-terminated); what names the text in messages (e.g. a file name). */
-GD_API gdStatus gd_model_parse_json(gdModel* m, const char* text, size_t len, const char* what,
-                                    char* err, size_t err_sz);
-
-/* Write m (finalized) as JSON with explicit "thigh"/"shank" values (so that
- * gd_model_load_json() gives the same model back: each number is written
- * with the fewest of 15-17 digits that read back exactly, so masses, lengths
- * and inertias return bit for bit, angles (written in degrees) to 1e-15 rad)
- * to path;
- * written to path.tmp and renamed on success.
- * Also records the derived constants under "derived" (ignored on load). */
-GD_API gdStatus gd_model_save_json(const gdModel* m, const char* path, char* err, size_t err_sz);
-
-/* The same JSON into a newly allocated NUL-terminated string (*res, free
- * with gd_model_json_free()). */
-GD_API gdStatus gd_model_to_json(const gdModel* m, char** res, char* err, size_t err_sz);
-GD_API void gd_model_json_free(char* s);
 
 #ifdef __cplusplus
 }

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "gaitdyn/core/control.h"
+#include "gaitdyn/io/controller_json.h"
 #include "core/internal.h"
 
 #define DEG 0.017453292519943295

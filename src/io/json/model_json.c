@@ -18,6 +18,7 @@
 
 #include "gaitdyn/core/anthro.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/io/model_json.h"
 #include "core/internal.h"
 
 #define GD_PI 3.14159265358979323846
