@@ -20,6 +20,7 @@
 #include "gaitdyn/app/plot.h"
 #include "gaitdyn/app/report.h"
 #include "core/internal.h"
+#include "io/io_internal.h"
 
 const gdReportOptions gd_report_default_options = {NULL, "png", 200};
 
@@ -484,21 +485,12 @@ static void key_rows(FILE* f, const cJSON* sum) {
   }
 }
 
-/* read a whole small file into a new string */
+/* read a whole small file (below 64 MB) into a new string; NULL when it
+ * cannot be read */
 static char* slurp(const char* path) {
-  FILE* f = fopen(path, "rb");
-  if (!f) return NULL;
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char* s = n >= 0 && n < (1L << 26) ? gdi_malloc((size_t)n + 1) : NULL;
-  if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
-    gdi_free(s);
-    s = NULL;
-  }
-  if (s) s[n] = 0;
-  fclose(f);
-  return s;
+  char* s;
+  size_t n;
+  return gdi_read_file(path, ((size_t)1 << 26) - 1, NULL, &s, &n, NULL, 0) == GD_OK ? s : NULL;
 }
 
 gdStatus gd_report_html(const char* dir, const char* html_path, const gdReportOptions* opt,

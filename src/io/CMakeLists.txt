@@ -7,6 +7,7 @@ gd_layer(io SOURCES
   atomic.c
   c3d.c
   csv.c
+  file.c
   grf.c
   grf_build.c
   grf_opensim.c

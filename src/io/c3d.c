@@ -25,6 +25,7 @@
 
 #include "gaitdyn/io/c3d.h"
 #include "core/internal.h"
+#include "io_internal.h"
 
 #define BLOCK 512
 
@@ -852,30 +853,12 @@ gdStatus gd_c3d_open(gdC3d** out, const char* path, char* err, size_t err_sz) {
   FILE* f = fopen(path, "rb");
   if (!f) return gdi_errf(err, err_sz, GD_ERR_IO, "%s: cannot open for reading", path);
   /* read the whole file (C3D trials are at most a few hundred MB) */
-  size_t cap = 1 << 16, n = 0;
-  unsigned char* buf = gdi_malloc(cap);
-  while (buf) {
-    size_t r = fread(buf + n, 1, cap - n, f);
-    n += r;
-    if (n < cap) break;
-    if (cap > ((size_t)1 << 34)) break;
-    unsigned char* nb = gdi_realloc(buf, cap * 2);
-    if (!nb) {
-      gdi_free(buf);
-      buf = NULL;
-      break;
-    }
-    buf = nb;
-    cap *= 2;
-  }
-  int bad = ferror(f);
+  char* buf;
+  size_t n;
+  const gdStatus st = gdi_read_stream(f, path, (size_t)1 << 34, "C3D", &buf, &n, err, err_sz);
   fclose(f);
-  if (!buf) return gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory reading the file", path);
-  if (bad) {
-    gdi_free(buf);
-    return gdi_errf(err, err_sz, GD_ERR_IO, "%s: read error", path);
-  }
-  return open_owned(out, buf, n, path, err, err_sz);
+  if (st != GD_OK) return st;
+  return open_owned(out, (unsigned char*)buf, n, path, err, err_sz);
 }
 
 /* ------------------------------------------------------------------------ */

@@ -4,7 +4,8 @@
  * - gdiLines: a line reader over a file or a memory buffer that counts lines,
  *   refuses NUL bytes (binary data) and bounds the line length, so every
  *   parser reports "file:line" and none reads an unbounded line.
- * - gdi_parse_number: strict number parsing (strtod over the whole field). */
+ * - gdi_parse_number: strict number parsing (strtod over the whole field).
+ * - gdi_read_file/gdi_read_stream: a whole file into memory, bounded. */
 #ifndef GAITDYN_IO_INTERNAL_H
 #define GAITDYN_IO_INTERNAL_H
 
@@ -40,6 +41,18 @@ void gdi_lines_mem(gdiLines* L, const char* data, size_t size, const char* name)
  * GD_ERR_FORMAT for a NUL byte or an over-long line, GD_ERR_IO, GD_ERR_NOMEM */
 gdStatus gdi_lines_next(gdiLines* L, int* got, char* err, size_t err_sz);
 void gdi_lines_close(gdiLines* L);
+
+/* the whole file at path in *data, NUL-terminated (gdi_free it), *size bytes
+ * without the NUL. At most max bytes: a longer file is GD_ERR_FORMAT
+ * "path: larger than max bytes; not a WHAT file" (what NULL: without the
+ * last part). GD_ERR_IO "path: cannot open: reason" or "path: read error",
+ * GD_ERR_NOMEM "path: out of memory". On error *data is NULL. */
+gdStatus gdi_read_file(const char* path, size_t max, const char* what, char** data, size_t* size, char* err,
+                       size_t err_sz);
+/* the same from f (left open) to its end, name in the messages; for readers
+ * that open the file themselves */
+gdStatus gdi_read_stream(FILE* f, const char* name, size_t max, const char* what, char** data, size_t* size,
+                         char* err, size_t err_sz);
 
 /* a reader that parses a whole table from lines */
 typedef gdStatus (*gdiLineParser)(gdiLines* L, gdTable** out, char* err, size_t err_sz);

@@ -11,9 +11,10 @@
 
 #include "gaitdyn/trial/actuator.h"
 #include "core/internal.h"
+#include "io/io_internal.h"
 
 #define GD_RPM (2.0 * 3.14159265358979323846 / 60.0) /* rad/s per rev/min */
-#define MAX_FILE_BYTES (1L << 20)
+#define MAX_FILE_BYTES ((size_t)1 << 20)
 
 static int alloc_failed = 0;
 
@@ -142,23 +143,9 @@ gdStatus gd_motor_json_parse(gdMotor* m, const char* text, size_t len, const cha
 
 gdStatus gd_motor_json_load(gdMotor* m, const char* path, char* err, size_t err_sz) {
   GD_RETURN_IF(!m || !path, GD_ERR_ARG, err, err_sz, "motor json: NULL argument");
-  FILE* f = fopen(path, "rb");
-  GD_RETURN_IF(!f, GD_ERR_IO, err, err_sz, "%s: cannot open: %s", path, strerror(errno));
-  /* the whole file, bounded */
-  char* buf = gdi_malloc((size_t)MAX_FILE_BYTES + 1);
-  if (!buf) {
-    fclose(f);
-    return gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", path);
-  }
-  size_t n = fread(buf, 1, (size_t)MAX_FILE_BYTES + 1, f);
-  int bad = ferror(f);
-  fclose(f);
-  if (bad || n > (size_t)MAX_FILE_BYTES) {
-    gdi_free(buf);
-    return gdi_errf(err, err_sz, bad ? GD_ERR_IO : GD_ERR_FORMAT,
-                    bad ? "%s: read error" : "%s: too large for a motor file", path);
-  }
-  buf[n] = '\0';
+  char* buf;
+  size_t n;
+  GD_TRY(gdi_read_file(path, MAX_FILE_BYTES, "motor", &buf, &n, err, err_sz));
   gdStatus st = gd_motor_json_parse(m, buf, n, path, err, err_sz);
   gdi_free(buf);
   return st;

@@ -15,6 +15,7 @@
 #include "gaitdyn/core/control.h"
 #include "gaitdyn/io/controller_json.h"
 #include "core/internal.h"
+#include "io/io_internal.h"
 
 #define DEG 0.017453292519943295
 
@@ -318,37 +319,12 @@ gdStatus gd_ctrl_load_json(gdCtrlSettings* s, const char* path, char* err, size_
   FILE* f = fopen(path, "rb");
   GD_RETURN_IF(!f, GD_ERR_IO, err, err_sz, "%s: cannot open the file", path);
   /* whole file into memory (settings files are small) */
-  char* buf = NULL;
-  size_t n = 0, cap = 0;
-  for (;;) {
-    if (n + 4096 + 1 > cap) {
-      size_t nc = cap ? 2 * cap : 8192;
-      if (nc > ((size_t)1 << 24)) {
-        gdi_free(buf);
-        fclose(f);
-        return gdi_errf(err, err_sz, GD_ERR_FORMAT, "%s: larger than 16 MB, not a settings file", path);
-      }
-      char* nb = gdi_realloc(buf, nc);
-      if (!nb) {
-        gdi_free(buf);
-        fclose(f);
-        return gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", path);
-      }
-      buf = nb;
-      cap = nc;
-    }
-    size_t r = fread(buf + n, 1, 4096, f);
-    n += r;
-    if (r < 4096) break;
-  }
-  const int bad = ferror(f);
+  char* buf;
+  size_t n;
+  gdStatus st = gdi_read_stream(f, path, (size_t)1 << 24, "settings", &buf, &n, err, err_sz);
   fclose(f);
-  if (bad) {
-    gdi_free(buf);
-    return gdi_errf(err, err_sz, GD_ERR_IO, "%s: read error", path);
-  }
-  buf[n] = '\0';
-  gdStatus st = gd_ctrl_parse_json(s, buf, path, err, err_sz);
+  if (st != GD_OK) return st;
+  st = gd_ctrl_parse_json(s, buf, path, err, err_sz);
   gdi_free(buf);
   return st;
 }

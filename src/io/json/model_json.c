@@ -20,10 +20,11 @@
 #include "gaitdyn/core/model.h"
 #include "gaitdyn/io/model_json.h"
 #include "core/internal.h"
+#include "io/io_internal.h"
 
 #define GD_PI 3.14159265358979323846
 #define DEG (GD_PI / 180.0)
-#define MAX_FILE_BYTES (1L << 20)
+#define MAX_FILE_BYTES ((size_t)1 << 20)
 
 /* ---- cJSON allocation hooks --------------------------------------------- */
 
@@ -349,27 +350,9 @@ gdStatus gd_model_parse_json(gdModel* m, const char* text, size_t len, const cha
 
 gdStatus gd_model_load_json(gdModel* m, const char* path, char* err, size_t err_sz) {
   GD_RETURN_IF(!m || !path, GD_ERR_ARG, err, err_sz, "model json: NULL argument");
-  FILE* f = fopen(path, "rb");
-  GD_RETURN_IF(!f, GD_ERR_IO, err, err_sz, "%s: cannot open: %s", path, strerror(errno));
-  /* read the whole file (bounded) */
-  char* buf = gdi_malloc((size_t)MAX_FILE_BYTES + 1);
-  if (!buf) {
-    fclose(f);
-    return gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", path);
-  }
-  size_t n = fread(buf, 1, (size_t)MAX_FILE_BYTES + 1, f);
-  int bad = ferror(f);
-  fclose(f);
-  if (bad) {
-    gdi_free(buf);
-    return gdi_errf(err, err_sz, GD_ERR_IO, "%s: read error", path);
-  }
-  if (n > (size_t)MAX_FILE_BYTES) {
-    gdi_free(buf);
-    return gdi_errf(err, err_sz, GD_ERR_FORMAT, "%s: larger than %ld bytes; not a model file",
-                    path, MAX_FILE_BYTES);
-  }
-  buf[n] = '\0';
+  char* buf;
+  size_t n;
+  GD_TRY(gdi_read_file(path, MAX_FILE_BYTES, "model", &buf, &n, err, err_sz));
   gdStatus st = gd_model_parse_json(m, buf, n, path, err, err_sz);
   gdi_free(buf);
   return st;
