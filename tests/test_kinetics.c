@@ -392,6 +392,102 @@ out:
   gd_table_free(ref);
 }
 
+/* --------------------------------------------------------- OpenSim subject01 */
+
+/* walk1.trc has thigh and shank clusters only: the knee and ankle joint
+ * centres (lateral/medial midpoints of the static trial) are rebuilt from the
+ * clusters (gd_markers_add_virtual, as tests/test_markers.c does) */
+static int add_joint_centres(gdTable* walk, const gdTable* stat, const char* S) {
+  char kl[32], km[32], al[32], am[32], tu[32], tf[32], tr[32], su[32], sf[32], sr[32], kn[32], an[32], err[256];
+  snprintf(kl, 32, "%s.Knee.Lat", S), snprintf(km, 32, "%s.Knee.Med", S);
+  snprintf(al, 32, "%s.Ankle.Lat", S), snprintf(am, 32, "%s.Ankle.Med", S);
+  snprintf(tu, 32, "%s.Thigh.Upper", S), snprintf(tf, 32, "%s.Thigh.Front", S), snprintf(tr, 32, "%s.Thigh.Rear", S);
+  snprintf(su, 32, "%s.Shank.Upper", S), snprintf(sf, 32, "%s.Shank.Front", S), snprintf(sr, 32, "%s.Shank.Rear", S);
+  snprintf(kn, 32, "%sKJC", S), snprintf(an, 32, "%sAJC", S);
+  const char* kt[2] = {kl, km};
+  const char* at[2] = {al, am};
+  const char* tc[3] = {tu, tf, tr};
+  const char* sc[3] = {su, sf, sr};
+  int ok = gd_markers_add_virtual(walk, stat, kn, kt, 2, tc, err, sizeof err) == GD_OK &&
+           gd_markers_add_virtual(walk, stat, an, at, 2, sc, err, sizeof err) == GD_OK;
+  if (!ok) fprintf(stderr, "%s\n", err);
+  return ok;
+}
+
+static void test_opensim(void) {
+  gdTable *walk = NULL, *stat = NULL, *id = NULL;
+  char err[512] = "";
+  GD_CHECK_MSG(gd_trc_read(gd_test_path("opensim-gait2354-subject01/subject01_walk1.trc"), &walk, err, sizeof err) ==
+                   GD_OK, "%s", err);
+  GD_CHECK_MSG(gd_trc_read(gd_test_path("opensim-gait2354-subject01/subject01_static.trc"), &stat, err, sizeof err) ==
+                   GD_OK, "%s", err);
+  GD_CHECK_MSG(gd_opensim_read(gd_test_path("opensim-gait2354-subject01/OutputReference/ResultsInverseDynamics/"
+                                            "inverse_dynamics.sto"), &id, err, sizeof err) == GD_OK, "%s", err);
+  gdGrf feet[2];
+  memset(feet, 0, sizeof feet);
+  GD_CHECK_MSG(gd_grf_read(gd_test_path("opensim-gait2354-subject01/subject01_walk1_grf.xml"), NULL, feet, err,
+                           sizeof err) == GD_OK, "%s", err);
+  if (!walk || !stat || !id || !feet[0].n) goto out;
+  const double* tref = gd_table_column(id, "time");
+  for (int side = 0; side < 2; side++) {
+    const char* S = side ? "L" : "R";
+    const char sl = side ? 'l' : 'r';
+    if (!add_joint_centres(walk, stat, S)) {
+      GD_CHECK(0);
+      continue;
+    }
+    char kn[32], an[32];
+    snprintf(kn, 32, "%sKJC", S), snprintf(an, 32, "%sAJC", S);
+    gdKineticsSettings s = gd_kinetics_default_settings;
+    s.markers.side = side ? GD_MARKERS_LEFT : GD_MARKERS_RIGHT;
+    s.markers.knee = kn;
+    s.markers.ankle = an;
+    s.body_mass = 72.6; /* the scaled model's total mass (PROVENANCE.md) */
+    /* the reference's setting: coordinates at 6 Hz (subject01_Setup_InverseDynamics.xml), forces unfiltered */
+    for (int fset = 0; fset < 2; fset++) {
+      s.force_cutoff_hz = fset ? 0.0 : -1.0;
+      gdKinetics k;
+      GD_CHECK_MSG(gd_kinetics_compute(&k, walk, &feet[side], &s, err, sizeof err) == GD_OK, "%s", err);
+      if (!k.n) continue;
+      /* reference rows at the marker frames */
+      static const char* const rc[3] = {"ankle_angle_%c_moment", "knee_angle_%c_moment", "hip_flexion_%c_moment"};
+      static const double sg[3] = {-1, -1, +1}; /* OpenSim: dorsiflexion +, knee extension +, hip flexion + */
+      for (int j = 0; j < 3; j++) {
+        char col[48];
+        snprintf(col, sizeof col, rc[j], sl);
+        const double* r = gd_table_column(id, col);
+        GD_CHECK(r != NULL);
+        if (!r) continue;
+        double* ours = malloc(id->nrows * sizeof(double));
+        double* ref = malloc(id->nrows * sizeof(double));
+        unsigned char* ph = malloc(id->nrows);
+        for (size_t i = 0; i < id->nrows; i++) {
+          ours[i] = NAN, ref[i] = sg[j] * r[i], ph[i] = 2;
+          for (size_t q = 0; q < k.n; q++)
+            if (fabs(k.time[q] - tref[i]) < 2e-3) ours[i] = k.moment_Nm[j][q], ph[i] = k.contact[q];
+        }
+        cmp st = compare(ours, ref, 0, id->nrows, ph, 1), sw = compare(ours, ref, 0, id->nrows, ph, 0);
+        cmp all = compare(ours, ref, 0, id->nrows, NULL, 0);
+        printf("OpenSim %s %-5s (forces %s): stance r %.3f RMS %.1f N·m (%.1f %% of range, %zu frames); swing r %.3f "
+               "RMS %.1f N·m (%.1f %%, %zu); all r %.3f\n",
+               S, JOINT[j], fset ? "unfiltered" : "6 Hz", st.r, st.rms, 100 * st.rms / st.range, st.n, sw.r, sw.rms,
+               100 * sw.rms / sw.range, sw.n, all.r);
+        if (j != GD_HIP_FLEXION) GD_CHECK_MSG(st.r >= 0.95, "%s %s stance r %.3f", S, JOINT[j], st.r);
+        free(ours);
+        free(ref);
+        free(ph);
+      }
+      gd_kinetics_free(&k);
+    }
+  }
+out:
+  gd_grf_free(&feet[0]);
+  gd_grf_free(&feet[1]);
+  gd_table_free(walk);
+  gd_table_free(stat);
+  gd_table_free(id);
+}
+
 int main(void) {
   test_static();
   test_walk();
@@ -401,5 +497,6 @@ int main(void) {
     return gd_test_result();
   }
   test_gtk();
+  test_opensim();
   return gd_test_result();
 }
