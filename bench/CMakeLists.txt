@@ -25,6 +25,7 @@ endif()
 gd_add_bench(bench_gyro)
 gd_add_bench(bench_strength)
 gd_add_bench(bench_control)
+gd_add_bench(bench_tune)
 # the same controller benchmark in single precision (GD_USE_SINGLE): the
 # controller sources compiled into the executable, nothing else of the library
 add_executable(bench_control_float bench_control.c ../src/core/controller.c ../src/core/pdtrack.c ../src/core/status.c)

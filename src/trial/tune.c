@@ -6,7 +6,7 @@
  * bounded parameter, after a coarse scan that brackets the minimum (Brent
  * needs a triple with a lower middle value); the Nelder-Mead simplex
  * (gsl_multimin_fminimizer_nmsimplex2) for several, with the bounds removed
- * by a logistic change of variable. Both need no derivatives: the objective
+ * by a sine change of variable. Both need no derivatives: the objective
  * is a whole simulated swing and its error (a derivative would cost one
  * simulation per parameter by finite differences, and the objective is only
  * piecewise smooth where the flexion/extension valve switches). */
@@ -136,11 +136,14 @@ typedef struct tuneCtx {
   const gdTuneSettings* s;
   double ln_lo;    /* ln(min_opening) */
   int n;           /* openings */
-  int logistic;    /* x are the unbounded y of the simplex (else ln u) */
+  int logistic;    /* x are the unbounded y of the simplex, ln u = ln lo (1 − σ(y)) (else ln u) */
   int failed;
 } tuneCtx;
 
-static double sigm(double y) { return 1.0 / (1.0 + exp(-y)); }
+/* [0, 1] from an unbounded y: (1 + sin y) / 2 reaches both ends at finite
+ * y, so a bound optimum leaves no plateau for the simplex to wander on
+ * (the transformation of MINUIT for bounded parameters) */
+static double sigm(double y) { return 0.5 * (1.0 + sin(y)); }
 
 static void to_openings(const tuneCtx* c, const double* x, double* u) {
   for (int i = 0; i < c->n; i++)
@@ -222,7 +225,7 @@ gdStatus gd_tune(const gdModel* m, const gdTuneSwing* sw, size_t nsw, const gdTu
     double sg = 1.0 - x1 / c.ln_lo;
     sg = sg < 0.02 ? 0.02 : sg > 0.98 ? 0.98 : sg;
     double y[GD_TUNE_MAX_POINTS], fn;
-    for (int i = 0; i < n; i++) y[i] = log(sg / (1.0 - sg));
+    for (int i = 0; i < n; i++) y[i] = asin(2.0 * sg - 1.0);
     st = minnd(&o, n, y, 0.5, s->tol, &fn);
     if (st == GD_OK && fn <= f1) {
       to_openings(&c, y, res->opening);

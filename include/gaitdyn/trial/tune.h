@@ -18,7 +18,7 @@
  *    bounded to [min_opening, 1]. One opening: GSL's Brent minimiser
  *    (gsl_min) on ln u after a 9-point bracketing scan; several: GSL's
  *    Nelder-Mead simplex (gsl_multimin nmsimplex2) on unbounded y with
- *    ln u = ln(min_opening)·(1 − σ(y)), σ the logistic function, started
+ *    ln u = ln(min_opening)·(1 − σ(y)), σ(y) = (1 + sin y)/2, started
  *    from the single-opening optimum and restarted once at convergence.
  * 3. Identification (gd_tune_identify): at a known opening, the damper law's
  *    coefficient (viscous c, or the orifice discharge coefficient Cd) and
