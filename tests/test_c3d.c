@@ -13,6 +13,7 @@
 #include "gaitdyn/io/c3d.h"
 #include "core/internal.h"
 #include "test.h"
+#include "c3d_build.h"
 
 #define S "c3d-org-samples/"
 
@@ -329,76 +330,8 @@ static void expect_error(const unsigned char* b, size_t n, const char* what, gdS
   gd_c3d_close(c);
 }
 
-static void put16le(unsigned char* p, unsigned v) {
-  p[0] = (unsigned char)(v & 0xff);
-  p[1] = (unsigned char)(v >> 8);
-}
-
-
 /* ------------------------------------------------------------------------ */
 /* a synthetic C3D file (Intel), built here so every feature has a known answer */
-
-typedef struct wbuf {
-  unsigned char* b;
-  size_t n, cap;
-} wbuf;
-
-static void wput(wbuf* w, const void* p, size_t n) {
-  if (w->n + n > w->cap) {
-    w->cap = (w->n + n) * 2 + 1024;
-    w->b = realloc(w->b, w->cap);
-  }
-  memcpy(w->b + w->n, p, n);
-  w->n += n;
-}
-static void w8(wbuf* w, int v) {
-  unsigned char c = (unsigned char)v;
-  wput(w, &c, 1);
-}
-static void w16(wbuf* w, int v) {
-  w8(w, v & 0xff);
-  w8(w, (v >> 8) & 0xff);
-}
-static void wf(wbuf* w, float f) { wput(w, &f, 4); }
-
-static void wgroup(wbuf* w, int id, const char* name, int locked, const char* desc) {
-  int n = (int)strlen(name);
-  w8(w, locked ? -n : n);
-  w8(w, -id);
-  wput(w, name, (size_t)n);
-  w16(w, 2 + 1 + (int)strlen(desc));
-  w8(w, (int)strlen(desc));
-  wput(w, desc, strlen(desc));
-}
-
-/* parameter with raw data bytes */
-static void wparam(wbuf* w, int gid, const char* name, int locked, int type, int ndim, const int* dims,
-                   const void* data, const char* desc) {
-  int n = (int)strlen(name);
-  size_t cnt = 1;
-  for (int k = 0; k < ndim; k++) cnt *= (size_t)dims[k];
-  size_t nb = cnt * (size_t)abs(type);
-  w8(w, locked ? -n : n);
-  w8(w, gid);
-  wput(w, name, (size_t)n);
-  w16(w, (int)(2 + 2 + ndim + nb + 1 + strlen(desc)));
-  w8(w, type);
-  w8(w, ndim);
-  for (int k = 0; k < ndim; k++) w8(w, dims[k]);
-  wput(w, data, nb);
-  w8(w, (int)strlen(desc));
-  wput(w, desc, strlen(desc));
-}
-static void wp16(wbuf* w, int gid, const char* name, int ndim, const int* dims, const short* v) {
-  unsigned char tmp[512];
-  size_t cnt = 1;
-  for (int k = 0; k < ndim; k++) cnt *= (size_t)dims[k];
-  for (size_t i = 0; i < cnt; i++) tmp[2 * i] = (unsigned char)(v[i] & 0xff), tmp[2 * i + 1] = (unsigned char)((v[i] >> 8) & 0xff);
-  wparam(w, gid, name, 0, 2, ndim, dims, tmp, "");
-}
-static void wpf(wbuf* w, int gid, const char* name, int ndim, const int* dims, const float* v) {
-  wparam(w, gid, name, 0, 4, ndim, dims, v, "");
-}
 
 /* variant: is_float; frames; frames_mode 0 = POINT:FRAMES int16 (saturated
  * at 65535 when larger) + TRIAL fields, 1 = POINT:FRAMES float, no TRIAL */

@@ -6,6 +6,7 @@ gd_layer(io SOURCES
   alloc.c
   atomic.c
   c3d.c
+  c3d_grf.c
   csv.c
   file.c
   grf.c

@@ -449,8 +449,16 @@ static int unit3(double v[3]) {
 static void plate_sample(const gdC3dPlate* pl, const double* a, double lf, double mf, double fz_min,
                          double F[3], double M[3], double P[2]) {
   double org[3] = {pl->origin[0] * lf, pl->origin[1] * lf, pl->origin[2] * lf};
-  double t[3];
-  if (pl->type == 3) {
+  double t[3] = {0, 0, 0};
+  if (pl->type == 1) {
+    /* Fx Fy Fz, centre of pressure Px Py on the surface (plate frame, from
+     * the surface centre) and Tz the free moment: the same wrench about the
+     * surface centre is M = (Px, Py, 0) x F + (0, 0, Tz) */
+    double r[3] = {a[pl->channel[3]] * pl->cop_to_m, a[pl->channel[4]] * pl->cop_to_m, 0};
+    for (int j = 0; j < 3; j++) F[j] = a[pl->channel[j]];
+    cross3(M, r, F);
+    M[2] += a[pl->channel[5]] * mf;
+  } else if (pl->type == 3) {
     /* Kistler: fx12 fx34 fy14 fy23 fz1 fz2 fz3 fz4, sensor offsets a, b in
      * ORIGIN x, y and az0 in ORIGIN z (Kistler type 9281 manual) */
     double ch[8];
@@ -573,10 +581,20 @@ static gdStatus load_plates(gdC3d* c) {
                 for (int k = 0; k < 6; k++) pl->cal[r][k] = cal->values[(size_t)i * 36 + (size_t)k * 6 + (size_t)r];
     /* moment unit: declared, checked against the plate size */
     pl->moment_to_Nm = 1.0;
-    int complete = pl->type >= 2 && pl->type <= 4;
+    pl->cop_to_m = c->info.point_to_m;
+    int complete = pl->type >= 1 && pl->type <= 4;
     for (int k = 0; k < (pl->type == 3 ? 8 : 6); k++)
       if (pl->channel[k] < 0) complete = 0;
-    if (complete && pl->type != 3) {
+    if (pl->type == 4 && !(cal && cal->type != GD_C3D_CHAR && cal->ndim >= 2 && cal->dim[0] == 6 &&
+                           cal->dim[1] == 6 && cal->count >= (size_t)(i + 1) * 36))
+      complete = 0;
+    pl->complete = complete;
+    if (complete && pl->type == 1) {
+      /* centre of pressure in its channels' length unit (else the point unit), Tz as a moment */
+      const char* cu = c->analog_units[pl->channel[3]];
+      if (ieq(cu, "mm") || ieq(cu, "cm") || ieq(cu, "m") || ieq(cu, "in")) pl->cop_to_m = unit_to_m(cu);
+      pl->moment_to_Nm = moment_factor(c->analog_units[pl->channel[5]], c->info.point_to_m);
+    } else if (complete && pl->type != 3) {
       double mf = moment_factor(c->analog_units[pl->channel[3]], c->info.point_to_m);
       pl->moment_to_Nm = mf;
       if (cop_on_plate(c, pl, mf) < 0.5) {
@@ -866,6 +884,8 @@ gdStatus gd_c3d_open(gdC3d** out, const char* path, char* err, size_t err_sz) {
 
 const gdC3dInfo* gd_c3d_info(const gdC3d* c) { return c ? &c->info : NULL; }
 
+const char* gd_c3d_name(const gdC3d* c) { return c ? c->name : ""; }
+
 const char* gd_c3d_point_label(const gdC3d* c, int i) {
   if (!c || i < 0 || i >= c->info.point_count) return "";
   return c->point_labels[i];
@@ -937,9 +957,8 @@ gdStatus gd_c3d_read_plate(const gdC3d* c, int i, long first, long nsamples, dou
       first > analog_samples(c) || nsamples > analog_samples(c) - first)
     return GD_ERR_ARG;
   const gdC3dPlate* pl = &c->plates[i];
-  if (pl->type < 2 || pl->type > 4) return GD_ERR_UNSUPPORTED;
-  for (int k = 0; k < (pl->type == 3 ? 8 : 6); k++)
-    if (pl->channel[k] < 0) return GD_ERR_FORMAT;
+  if (pl->type < 1 || pl->type > 4) return GD_ERR_UNSUPPORTED;
+  if (!pl->complete) return GD_ERR_FORMAT;
   double lf = c->info.point_to_m;
   /* plate axes in the lab from the corners (corner 1 - corner 2 = x,
    * corner 1 - corner 4 = y, z = x cross y), centre = mean corner */

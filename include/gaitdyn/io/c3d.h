@@ -101,7 +101,8 @@ typedef struct gdC3dEvent {
 
 /* one force platform's geometry, lab frame, point units */
 typedef struct gdC3dPlate {
-  int type;              /* FORCE_PLATFORM:TYPE (1-4; 2 and 4 computed) */
+  int type;              /* FORCE_PLATFORM:TYPE 1-4 (1: Fx Fy Fz Px Py Tz, COP given; 2: Fx Fy Fz
+                            Mx My Mz; 3: Kistler 8 channels; 4: 2 through CAL_MATRIX) */
   int channel[8];        /* 0-based analog channel of each plate signal, -1 if unused */
   double corners[4][3];  /* FORCE_PLATFORM:CORNERS, point units */
   double origin[3];      /* FORCE_PLATFORM:ORIGIN, plate frame, point units (z <= 0) */
@@ -110,7 +111,11 @@ typedef struct gdC3dPlate {
                             ("Nmm" 0.001, "Nm" 1, otherwise N x point unit), corrected by
                             1000x when the declared unit puts the centre of pressure far
                             outside the plate while the other keeps it on the plate
-                            (Vicon 370 files label N·mm channels "Nm") */
+                            (Vicon 370 files label N·mm channels "Nm"); type 1: of Tz */
+  int complete;          /* 1 when every channel is within ANALOG:USED and (type 4) CAL_MATRIX is
+                            [6,6,n]; gd_c3d_read_plate refuses an incomplete plate */
+  double cop_to_m;       /* type 1: metres per unit of the Px, Py channels (their ANALOG:UNITS
+                            when a length, else the point unit) */
 } gdC3dPlate;
 
 /* Open and fully parse a C3D file. On success *out is a new handle (free with
@@ -126,6 +131,9 @@ GD_API gdStatus gd_c3d_open_memory(gdC3d** out, const void* buf, size_t size, co
 
 /* Free a handle (NULL is accepted). */
 GD_API void gd_c3d_close(gdC3d* c);
+
+/* The path (or memory name) the handle was opened with, for messages. */
+GD_API const char* gd_c3d_name(const gdC3d* c);
 
 /* Summary of the file; never NULL for a valid handle. */
 GD_API const gdC3dInfo* gd_c3d_info(const gdC3d* c);
@@ -180,9 +188,14 @@ GD_API gdStatus gd_c3d_plate(const gdC3d* c, int i, gdC3dPlate* out);
  * plate i for nsamples analog samples from sample first, in the lab frame:
  * force (N) and moment (N·m) as recorded by the plate (nsamples*3 each,
  * nullable), cop (m, nullable; NaN where |Fz| < fz_min N). Types 2 and 4 (6
- * channels Fx Fy Fz Mx My Mz; type 4 through CAL_MATRIX) and 3 (Kistler, 8
- * channels); type 1 gives GD_ERR_UNSUPPORTED. Moment channels are converted
- * with their ANALOG:UNITS ("Nmm" -> 0.001). */
+ * channels Fx Fy Fz Mx My Mz; type 4 through CAL_MATRIX), 3 (Kistler, 8
+ * channels) and 1 (Fx Fy Fz Px Py Tz: the COP from the surface centre in the
+ * plate frame and the free moment; the moment returned is that wrench's
+ * moment about the surface centre); another type gives GD_ERR_UNSUPPORTED,
+ * an incomplete plate (gdC3dPlate.complete 0) GD_ERR_FORMAT. Moment channels are
+ * converted with their ANALOG:UNITS ("Nmm" -> 0.001). The force is the
+ * plate's as stored: for the writers of the c3d.org samples the force of the
+ * ground on the foot (vertical component up). */
 GD_API gdStatus gd_c3d_read_plate(const gdC3d* c, int i, long first, long nsamples,
                                   double fz_min, double* force, double* moment, double* cop);
 
