@@ -254,7 +254,7 @@ typedef struct identCtx {
   const gdTuneSwing* sw;
   size_t nsw;
   double u;
-  int np;
+  int np; /* parameters in x: 1 (coefficient) or 2 (and inertia) */
   const gdTuneSettings* s;
 } identCtx;
 
@@ -322,8 +322,9 @@ gdStatus gd_tune_identify(const gdModel* m, const gdTuneSwing* sw, size_t nsw, d
                "identify: opening %g: expected (0, 1]", u);
   if (!s) s = &gd_tune_default_settings;
   memset(res, 0, sizeof *res);
-  identCtx c = {m, sw, nsw, u, fit_inertia ? 2 : 1, s};
-  objCtx o = {ident_sse, &c, 0, s->max_evals, c.np};
+  /* the coefficient alone first (np = 1: x holds one value), then both */
+  identCtx c = {m, sw, nsw, u, 1, s};
+  objCtx o = {ident_sse, &c, 0, s->max_evals, 1};
   size_t n = 0;
   for (size_t i = 0; i < nsw; i++) n += sw[i].ntarget;
   gsl_error_handler_t* old = gsl_set_error_handler_off();
@@ -333,6 +334,7 @@ gdStatus gd_tune_identify(const gdModel* m, const gdTuneSwing* sw, size_t nsw, d
   if (st == GD_OK && fit_inertia) {
     /* from the coefficient alone (possibly at a bound: the inertia is wrong) */
     double y[2] = {x[0], 0}, fn;
+    c.np = o.n = 2;
     st = minnd(&o, 2, y, 0.2, s->tol, &fn);
     if (st == GD_OK && fn <= f) x[0] = y[0], x[1] = y[1], f = fn;
     at_bound = fabs(x[0]) > log(20.0) || fabs(x[1]) > log(4.0);
