@@ -38,6 +38,7 @@ add_custom_command(TARGET bench POST_BUILD COMMAND bench_control_float VERBATIM)
 add_dependencies(bench bench_control_float)
 gd_add_bench(bench_spatial)
 gd_add_bench(bench_csv_read)
+gd_add_bench(bench_kinetics)
 # exact instructions per controller step under callgrind (needs valgrind)
 add_custom_target(bench_control_callgrind
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/callgrind_control.sh $<TARGET_FILE:bench_control>

@@ -4,6 +4,7 @@
  * docs/kinetics.md). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "gaitdyn/core/filter.h"
@@ -84,15 +85,14 @@ static size_t longest_valid(const gdMarkerPoints* pt, size_t* first) {
   return best;
 }
 
-/* median of x[0..m-1] (reordered); m > 0. Insertion sort: a trial's frames,
- * a few times per trial. */
+static int cmp_dbl(const void* a, const void* b) {
+  const double x = *(const double*)a, y = *(const double*)b;
+  return (x > y) - (x < y);
+}
+
+/* median of x[0..m-1] (reordered); m > 0 */
 static double median_inplace(double* x, size_t m) {
-  for (size_t i = 1; i < m; i++)
-    for (size_t j = i; j > 0 && x[j - 1] > x[j]; j--) {
-      double w = x[j];
-      x[j] = x[j - 1];
-      x[j - 1] = w;
-    }
+  qsort(x, m, sizeof(double), cmp_dbl);
   return m % 2 ? x[m / 2] : 0.5 * (x[m / 2 - 1] + x[m / 2]);
 }
 
