@@ -324,6 +324,42 @@ static void test_gtk_swings(void) {
   gd_tune_target_free(&t);
 }
 
+/* the readers on the real files: OpenSim IK (knee flexion = −knee_angle), C3D markers with
+ * their Foot Off / Foot Strike events */
+static void test_real_targets(void) {
+  char mot[1024], pig[1024];
+  const char* p = gd_test_path("opensim-gait2354-subject01/OutputReference/subject01_walk1_ik.mot");
+  if (!p) return;
+  snprintf(mot, sizeof mot, "%s", p);
+  p = gd_test_path("c3d-org-samples/sample_03/gait-pig.c3d");
+  if (!p) return;
+  snprintf(pig, sizeof pig, "%s", p);
+  gdTuneTarget t;
+  char err[512] = "";
+  GD_CHECK_MSG(gd_tune_read_target(&t, mot, 1, err, sizeof err) == GD_OK, "%s", err);
+  gdTable* raw = NULL;
+  GD_CHECK_EQ_INT(gd_opensim_read(mot, &raw, err, sizeof err), GD_OK);
+  const double* ka = raw ? gd_table_column(raw, "knee_angle_l") : NULL;
+  GD_CHECK(ka && t.n == raw->nrows);
+  double worst = 0;
+  for (size_t i = 0; ka && i < t.n; i++) worst = fmax(worst, fabs((t.thigh[i] + t.shank[i]) / DEG + ka[i]));
+  printf("subject01 IK, left: %zu samples, knee flexion = -knee_angle_l within %.2g deg\n", t.n, worst);
+  GD_CHECK(worst < 1e-9);
+  gd_table_free(raw);
+  gd_tune_target_free(&t);
+  for (int side = 0; side < 2; side++) {
+    GD_CHECK_MSG(gd_tune_read_target(&t, pig, side, err, sizeof err) == GD_OK, "%s", err);
+    printf("gait-pig %s: %zu samples, %zu toe-offs, %zu heel strikes (%s)\n", side ? "left" : "right",
+           t.n, t.nto, t.nhs, t.source);
+    GD_CHECK(t.nto >= 1 && t.nhs >= 1 && t.n > 100);
+    double pto[4], phs[4];
+    const size_t np = gd_tune_pair_events(t.to, t.nto, t.hs, t.nhs, pto, phs, 4);
+    GD_CHECK(np >= 1);
+    for (size_t i = 0; i < np; i++) GD_CHECK(phs[i] - pto[i] > 0.3 && phs[i] - pto[i] < 0.5);
+    gd_tune_target_free(&t);
+  }
+}
+
 int main(void) {
   if (gd_model_preset(&base, "winter75", NULL, 0) != GD_OK) return 1;
   test_knee_step();
@@ -332,5 +368,6 @@ int main(void) {
   test_identify();
   test_reject();
   test_gtk_swings();
+  test_real_targets();
   return gd_test_result();
 }
