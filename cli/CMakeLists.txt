@@ -2,6 +2,7 @@
 # The gaitdyn CLI: a thin client of the library (public headers only).
 add_executable(gaitdyn
   main.c
+  args.c
   cmd_gyro.c
   cmd_convert.c
   cmd_info.c

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/trial/actuator.h"
 #include "gaitdyn/io/io.h"
@@ -102,26 +103,20 @@ static int parse_opts(int* argc, char** argv, opts* o) {
     else if (OPT("--joint")) o->joint = v;
     else if (OPT("--window")) o->window = v;
     else if (OPT("--grf-threshold")) {
-      if (!gd_cli_parse_num(v, &o->grf_threshold)) {
-        fprintf(stderr, CMD ": --grf-threshold '%s': expected a number (N)\n", v);
-        return GD_EXIT_USAGE;
-      }
+      if (!gd_args_number(v, &o->grf_threshold))
+        return gd_args_usage(CMD ": --grf-threshold '%s': expected a number (N)\n", v);
     } else if (OPT("--grf")) o->grf = v;
     else if (OPT("--hs") || OPT("--to") || OPT("--speeds")) {
       int is_hs = !strncmp(a, "--hs", 4), is_to = !strncmp(a, "--to", 4);
       double* dst = is_hs ? o->hs : is_to ? o->to : o->speeds;
       size_t cap = is_hs || is_to ? MAX_EVENTS : MAX_IN;
       size_t* n = is_hs ? &o->nhs : is_to ? &o->nto : &o->nspeeds;
-      if (!gd_cli_parse_list(v, dst, cap, n)) {
-        fprintf(stderr, CMD ": %s '%s': expected up to %zu comma-separated numbers\n",
-                is_hs ? "--hs" : is_to ? "--to" : "--speeds", v, cap);
-        return GD_EXIT_USAGE;
-      }
+      if (!gd_args_reals(v, -INFINITY, INFINITY, GD_ARGS_CLOSED, dst, cap, n) || !*n)
+        return gd_args_usage(CMD ": %s '%s': expected up to %zu comma-separated numbers\n",
+                             is_hs ? "--hs" : is_to ? "--to" : "--speeds", v, cap);
     } else if (OPT("--mass")) {
-      if (!gd_cli_parse_num(v, &o->mass) || !(o->mass > 0)) {
-        fprintf(stderr, CMD ": --mass '%s': expected a positive number (kg)\n", v);
-        return GD_EXIT_USAGE;
-      }
+      if (!gd_args_real(v, 0, INFINITY, GD_ARGS_OPEN_LO, &o->mass))
+        return gd_args_usage(CMD ": --mass '%s': expected a positive number (kg)\n", v);
       mass_v = v;
     } else if (OPT("--height")) {
       height_v = v;
@@ -259,7 +254,7 @@ int gd_cmd_actuator(int argc, char** argv) {
     int synth = !strncmp(in, "synth:", 6);
     if (synth) {
       double v;
-      if (!gd_cli_parse_num(in + 6, &v) || !(v > 0)) {
+      if (!gd_args_real(in + 6, 0, INFINITY, GD_ARGS_OPEN_LO, &v)) {
         fprintf(stderr, CMD ": '%s': expected synth:SPEED with SPEED in m/s > 0\n", in);
         rc = GD_EXIT_USAGE;
         break;

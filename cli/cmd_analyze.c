@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/trial/actuator.h"
 #include "gaitdyn/app/analyze.h"
@@ -76,8 +77,9 @@ int gd_cmd_analyze(int argc, char** argv) {
   for (int i = 1; i < argc; i++) {
     const char* v;
     int j = i;
-    if ((v = opt_value(argc, argv, &j, "--mass"))) s.subject.mass = atof(v);
-    else if ((v = opt_value(argc, argv, &j, "--height"))) s.subject.height = atof(v);
+    /* a bad mass or height is reported by gd_cli_model_parse below */
+    if ((v = opt_value(argc, argv, &j, "--mass"))) (void)gd_args_number(v, &s.subject.mass);
+    else if ((v = opt_value(argc, argv, &j, "--height"))) (void)gd_args_number(v, &s.subject.height);
     else if ((v = opt_value(argc, argv, &j, "--sex"))) s.subject.sex = (v[0] == 'f' || v[0] == 'F') ? GD_MVT_FEMALE : GD_MVT_MALE;
   }
   gdModel m;
@@ -98,12 +100,9 @@ int gd_cmd_analyze(int argc, char** argv) {
       if (!v) goto missing;
       outdir = v;
     } else if ((v = opt_value(argc, argv, &i, "--cutoff"))) {
-      char* end;
-      s.trial.cutoff_hz = strtod(v, &end);
-      if (*end || !(s.trial.cutoff_hz >= 0) || !isfinite(s.trial.cutoff_hz)) {
-        fprintf(stderr, "gaitdyn analyze: --cutoff '%s': expected a cut-off in Hz >= 0\n", v);
+      if (!gd_args_real(v, 0, INFINITY, GD_ARGS_CLOSED, &s.trial.cutoff_hz)) {
         free(inputs);
-        return GD_EXIT_USAGE;
+        return gd_args_usage("gaitdyn analyze: --cutoff '%s': expected a cut-off in Hz >= 0\n", v);
       }
     } else if ((v = opt_value(argc, argv, &i, "--age-group"))) {
       if (gd_mvt_age_parse(v, &s.subject.age) != GD_OK) {
@@ -114,28 +113,20 @@ int gd_cmd_analyze(int argc, char** argv) {
     } else if ((v = opt_value(argc, argv, &i, "--motor"))) {
       motor_path = v;
     } else if ((v = opt_value(argc, argv, &i, "--speeds"))) {
-      s.n_speeds = 0;
-      char buf[256];
-      snprintf(buf, sizeof buf, "%s", v);
-      for (char* tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
-        char* end;
-        double x = strtod(tok, &end);
-        if (*end || !(x > 0.2 && x < 3.0) || s.n_speeds >= GD_ANALYZE_MAX_SPEEDS) {
-          fprintf(stderr, "gaitdyn analyze: --speeds '%s': expected up to %d speeds in m/s between 0.2 and 3, comma separated\n",
-                  v, GD_ANALYZE_MAX_SPEEDS);
-          free(inputs);
-          return GD_EXIT_USAGE;
-        }
-        s.speeds[s.n_speeds++] = x;
+      size_t n;
+      if (!gd_args_reals(v, 0.2, 3.0, GD_ARGS_OPEN_LO | GD_ARGS_OPEN_HI, s.speeds, GD_ANALYZE_MAX_SPEEDS,
+                         &n)) {
+        free(inputs);
+        return gd_args_usage("gaitdyn analyze: --speeds '%s': expected up to %d speeds in m/s between 0.2 and 3, comma separated\n",
+                             v, GD_ANALYZE_MAX_SPEEDS);
       }
+      s.n_speeds = (int)n;
       if (!s.n_speeds) goto missing;
     } else if ((v = opt_value(argc, argv, &i, "--strides"))) {
-      char* end;
-      long n = strtol(v, &end, 10);
-      if (*end || n < 2 || n > 1000) {
-        fprintf(stderr, "gaitdyn analyze: --strides '%s': expected a whole number from 2 to 1000\n", v);
+      long n;
+      if (!gd_args_whole(v, 2, 1000, &n)) {
         free(inputs);
-        return GD_EXIT_USAGE;
+        return gd_args_usage("gaitdyn analyze: --strides '%s': expected a whole number from 2 to 1000\n", v);
       }
       s.n_strides = (int)n;
     } else if (!strcmp(a, "--no-report")) {

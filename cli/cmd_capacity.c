@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/trial/capacity.h"
 #include "gaitdyn/io/io.h"
@@ -126,10 +127,8 @@ static int parse_opts(int* argc, char** argv, opts* o) {
     else if (OPT("--cycle")) o->cycle = v;
     else if (OPT("--strides")) o->strides = v;
     else if (OPT("--grf-threshold")) {
-      if (!gd_cli_parse_num(v, &o->grf_threshold)) {
-        fprintf(stderr, CMD ": --grf-threshold '%s': expected a number (N)\n", v);
-        return GD_EXIT_USAGE;
-      }
+      if (!gd_args_number(v, &o->grf_threshold))
+        return gd_args_usage(CMD ": --grf-threshold '%s': expected a number (N)\n", v);
     } else if (OPT("--grf")) o->grf = v;
     else if (OPT("--age-group")) {
       if (gd_mvt_age_parse(v, &o->subj.age) != GD_OK) {
@@ -150,11 +149,9 @@ static int parse_opts(int* argc, char** argv, opts* o) {
       double* dst = is_hs ? o->hs : is_to ? o->to : o->thr;
       size_t cap = is_hs || is_to ? MAX_EVENTS : GD_CAPACITY_MAX_THRESHOLDS;
       size_t* n = is_hs ? &o->nhs : is_to ? &o->nto : &o->nthr;
-      if (!gd_cli_parse_list(v, dst, cap, n)) {
-        fprintf(stderr, CMD ": %s '%s': expected up to %zu comma-separated numbers\n",
-                is_hs ? "--hs" : is_to ? "--to" : "--thresholds", v, cap);
-        return GD_EXIT_USAGE;
-      }
+      if (!gd_args_reals(v, -INFINITY, INFINITY, GD_ARGS_CLOSED, dst, cap, n) || !*n)
+        return gd_args_usage(CMD ": %s '%s': expected up to %zu comma-separated numbers\n",
+                             is_hs ? "--hs" : is_to ? "--to" : "--thresholds", v, cap);
     } else if (OPT("--sex")) {
       keep = 2;
       if (gd_mvt_sex_parse(v, &o->subj.sex) != GD_OK) {
@@ -164,11 +161,9 @@ static int parse_opts(int* argc, char** argv, opts* o) {
     } else if (OPT("--mass") || OPT("--height")) {
       double x;
       int is_mass = !strncmp(a, "--mass", 6);
-      if (!gd_cli_parse_num(v, &x) || !(x > 0)) {
-        fprintf(stderr, CMD ": %s '%s': expected a positive number (%s)\n", is_mass ? "--mass" : "--height", v,
-                is_mass ? "kg" : "m");
-        return GD_EXIT_USAGE;
-      }
+      if (!gd_args_real(v, 0, INFINITY, GD_ARGS_OPEN_LO, &x))
+        return gd_args_usage(CMD ": %s '%s': expected a positive number (%s)\n",
+                             is_mass ? "--mass" : "--height", v, is_mass ? "kg" : "m");
       if (is_mass) {
         o->subj.mass = x;
         mass_v = v;
@@ -226,14 +221,10 @@ static int run_query(const opts* o) {
     fprintf(stderr, CMD ": --direction '%s': expected flexion or extension\n", o->direction);
     return GD_EXIT_USAGE;
   }
-  if (!gd_cli_parse_num(o->angle, &deg)) {
-    fprintf(stderr, CMD ": --angle-deg '%s': expected a number of degrees\n", o->angle);
-    return GD_EXIT_USAGE;
-  }
-  if (!gd_cli_parse_num(o->velocity, &w)) {
-    fprintf(stderr, CMD ": --velocity-rad-s '%s': expected a number (rad/s, + = concentric)\n", o->velocity);
-    return GD_EXIT_USAGE;
-  }
+  if (!gd_args_number(o->angle, &deg))
+    return gd_args_usage(CMD ": --angle-deg '%s': expected a number of degrees\n", o->angle);
+  if (!gd_args_number(o->velocity, &w))
+    return gd_args_usage(CMD ": --velocity-rad-s '%s': expected a number (rad/s, + = concentric)\n", o->velocity);
   gdMvtResult r;
   gdStatus s = gd_mvt_torque(&o->subj, j, d, deg * PI / 180.0, w, &o->mvt, &r);
   if (s != GD_OK) {

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/io/c3d.h"
 #include "gaitdyn/io/io.h"
@@ -223,12 +224,9 @@ int gd_cmd_convert(int argc, char** argv) {
       if (!strcmp(a, "--from")) from = f;
       else to = f;
     } else if (!strcmp(a, "--header-rows")) {
-      char* end;
-      long n = strtol(v, &end, 10);
-      if (*end || n < 1 || n > 16) {
-        fprintf(stderr, "gaitdyn convert: --header-rows '%s': expected a whole number 1..16\n", v);
-        return GD_EXIT_USAGE;
-      }
+      long n;
+      if (!gd_args_whole(v, 1, 16, &n))
+        return gd_args_usage("gaitdyn convert: --header-rows '%s': expected a whole number 1..16\n", v);
       copt.header_rows = (int)n;
     } else if (!strcmp(a, "--delim") || !strcmp(a, "--out-delim")) {
       char d;
@@ -239,12 +237,9 @@ int gd_cmd_convert(int argc, char** argv) {
       if (!strcmp(a, "--delim")) copt.delim = d;
       else wopt.delim = d;
     } else if (!strcmp(a, "--precision")) {
-      char* end;
-      long n = strtol(v, &end, 10);
-      if (*end || n < 1 || n > 17) {
-        fprintf(stderr, "gaitdyn convert: --precision '%s': expected a whole number 1..17\n", v);
-        return GD_EXIT_USAGE;
-      }
+      long n;
+      if (!gd_args_whole(v, 1, 17, &n))
+        return gd_args_usage("gaitdyn convert: --precision '%s': expected a whole number 1..17\n", v);
       wopt.precision = (int)n;
     } else if (!strcmp(a, "--in-degrees")) {
       if (!strcmp(v, "yes")) wopt.in_degrees = 1;
@@ -255,12 +250,8 @@ int gd_cmd_convert(int argc, char** argv) {
       }
     } else if (!strcmp(a, "--name")) wopt.name = v;
     else if (!strcmp(a, "--rate")) {
-      char* end;
-      rate = strtod(v, &end);
-      if (*end || !(rate > 0) || rate > 1e9) {
-        fprintf(stderr, "gaitdyn convert: --rate '%s': expected a sampling rate in Hz > 0\n", v);
-        return GD_EXIT_USAGE;
-      }
+      if (!gd_args_real(v, 0, 1e9, GD_ARGS_OPEN_LO, &rate))
+        return gd_args_usage("gaitdyn convert: --rate '%s': expected a sampling rate in Hz > 0\n", v);
     }
     else if (!strcmp(a, "--empty-nan")) {
       copt.empty = GD_CSV_EMPTY_NAN;

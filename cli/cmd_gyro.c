@@ -4,12 +4,12 @@
  * client of gait.h (reading the recording, pipeline), spatial.h (stride
  * length) and io.h (atomic output). */
 #include <cjson/cJSON.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/gyro/events.h"
 #include "gaitdyn/gyro/gait.h"
@@ -81,13 +81,6 @@ static void help(FILE* f) {
           "example:\n"
           "  gaitdyn gyro walk.csv -o strides.csv --events events.csv --json summary.json --height 1.75\n",
           MAX_GAP_S);
-}
-
-static int parse_double(const char* s, double* v) {
-  char* e;
-  errno = 0;
-  *v = strtod(s, &e);
-  return e != s && *e == 0 && errno == 0 && isfinite(*v);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -302,10 +295,8 @@ int gd_cmd_gyro(int argc, char** argv) {
 #define NEED_NUMBER(dst, what)                                                           \
   do {                                                                                   \
     NEED_VALUE();                                                                        \
-    if (!parse_double(v, &(dst)) || !((dst) > 0)) {                                      \
-      fprintf(stderr, "%s: %s: expected a positive number (%s), got '%s'\n", CMD, a, what, v); \
-      return GD_EXIT_USAGE;                                                              \
-    }                                                                                    \
+    if (!gd_args_real(v, 0, INFINITY, GD_ARGS_OPEN_LO, &(dst)))                          \
+      return gd_args_usage("%s: %s: expected a positive number (%s), got '%s'\n", CMD, a, what, v); \
   } while (0)
     if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
       help(stdout);

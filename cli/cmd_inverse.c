@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/gaitdyn.h"
 #include "gaitdyn/io/io.h"
@@ -291,12 +292,8 @@ int gd_cmd_inverse(int argc, char** argv) {
       out_path = argv[++i];
     } else if (!strcmp(a, "--cutoff")) {
       if (!has) goto missing;
-      char* end;
-      cutoff = strtod(argv[++i], &end);
-      if (end == argv[i] || *end || !isfinite(cutoff) || cutoff < 0) {
-        fprintf(stderr, CMD ": --cutoff: '%s' is not a cut-off frequency >= 0 Hz\n", argv[i]);
-        return GD_EXIT_USAGE;
-      }
+      if (!gd_args_real(argv[++i], 0, INFINITY, GD_ARGS_CLOSED, &cutoff))
+        return gd_args_usage(CMD ": --cutoff: '%s' is not a cut-off frequency >= 0 Hz\n", argv[i]);
     } else if (!strcmp(a, "--side")) {
       if (!has) goto missing;
       const char* v = argv[++i];
@@ -310,12 +307,8 @@ int gd_cmd_inverse(int argc, char** argv) {
     } else if (!strcmp(a, "--hip-offset")) {
       if (i + 2 >= argc) goto missing;
       for (int k = 0; k < 2; k++) {
-        char* end;
-        hip_off[k] = strtod(argv[++i], &end);
-        if (end == argv[i] || *end || !isfinite(hip_off[k])) {
-          fprintf(stderr, CMD ": --hip-offset: '%s' is not a number (m)\n", argv[i]);
-          return GD_EXIT_USAGE;
-        }
+        if (!gd_args_number(argv[++i], &hip_off[k]))
+          return gd_args_usage(CMD ": --hip-offset: '%s' is not a number (m)\n", argv[i]);
       }
       moving = 1;
     } else if (!strcmp(a, "--format")) {

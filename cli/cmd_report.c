@@ -1,10 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* gaitdyn report: a self-contained HTML page (and figure files) from the
  * results directory of `gaitdyn analyze`. */
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/app/report.h"
 
@@ -48,12 +50,9 @@ int gd_cmd_report(int argc, char** argv) {
     else if (!strcmp(a, "--figures")) opt.figure_ext = argv[++i];
     else if (!strcmp(a, "--title")) opt.title = argv[++i];
     else if (!strcmp(a, "--rows")) {
-      char* end;
-      long n = strtol(argv[++i], &end, 10);
-      if (*end || n < 0) {
-        fprintf(stderr, "gaitdyn report: --rows '%s': expected a whole number >= 0\n", argv[i]);
-        return GD_EXIT_USAGE;
-      }
+      long n;
+      if (!gd_args_whole(argv[++i], 0, INT_MAX, &n))
+        return gd_args_usage("gaitdyn report: --rows '%s': expected a whole number >= 0\n", argv[i]);
       opt.max_table_rows = (int)n;
     } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "gaitdyn report: unknown option '%s' (try gaitdyn report --help)\n", a);

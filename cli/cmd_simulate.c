@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/core/damper.h"
 #include "gaitdyn/io/io.h"
@@ -64,13 +65,6 @@ static void help(FILE* f) {
           "example: gaitdyn simulate --preset paper --thigh-deg 30 --shank-deg -10 \\\n"
           "           --duration 0.6 --damper orifice --valve 0.3 -o swing.csv\n",
           gd_cli_model_help);
-}
-
-/* a finite number from the whole of s */
-static int parse_num(const char* s, double* v) {
-  char* end;
-  *v = strtod(s, &end);
-  return end != s && *end == '\0' && isfinite(*v);
 }
 
 /* hip torque samples of --hip-torque-csv */
@@ -220,8 +214,6 @@ int gd_cmd_simulate(int argc, char** argv) {
       }
       v = argv[++i];
     }
-    double x = 0;
-    const int isnum = parse_num(v, &x);
     /* numbers: name, destination, lower and upper bound, unit for messages */
     struct {
       const char* opt;
@@ -244,11 +236,9 @@ int gd_cmd_simulate(int argc, char** argv) {
     int done = 0;
     for (size_t k = 0; k < sizeof nums / sizeof nums[0]; k++) {
       if (strcmp(a, nums[k].opt)) continue;
-      if (!isnum || x > nums[k].hi || x < nums[k].lo || (nums[k].open_lo && x <= nums[k].lo)) {
-        fprintf(stderr, CMD ": %s '%s': expected %s\n", a, v, nums[k].what);
-        return GD_EXIT_USAGE;
-      }
-      *nums[k].dst = x;
+      if (!gd_args_real(v, nums[k].lo, nums[k].hi, nums[k].open_lo ? GD_ARGS_OPEN_LO : GD_ARGS_CLOSED,
+                        nums[k].dst))
+        return gd_args_usage(CMD ": %s '%s': expected %s\n", a, v, nums[k].what);
       if (!strcmp(a, "--hip-torque")) have_hip = 1;
       done = 1;
     }

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/core/control.h"
 #include "gaitdyn/io/controller_json.h"
@@ -64,17 +65,6 @@ static void help(FILE* f) {
           "\n"
           "example: gaitdyn swing --preset winter75 --knee-rate0 1 --k-flex 20 -o swing.csv\n",
           gd_cli_model_help);
-}
-
-/* a number argument; 0 on success */
-static int number(const char* opt, const char* s, double* x) {
-  char* end;
-  *x = strtod(s, &end);
-  if (end == s || *end || !isfinite(*x)) {
-    fprintf(stderr, CMD ": %s: '%s' is not a number\n", opt, s);
-    return GD_EXIT_USAGE;
-  }
-  return 0;
 }
 
 /* the recorded hip torque */
@@ -172,7 +162,7 @@ int gd_cmd_swing(int argc, char** argv) {
     else if (!strcmp(a, "--no-damper")) no_damper = 1;
     else if (!strcmp(a, "--hip-controller")) hip_ctrl = 1;
     else if (needs) {
-      if ((rc = number(a, v, &x))) return rc;
+      if (!gd_args_number(v, &x)) return gd_args_usage(CMD ": %s: '%s' is not a number\n", a, v);
       if (!strcmp(a, "--k-flex")) k_flex = x;
       else if (!strcmp(a, "--valve")) ss.valve = x;
       else if (!strcmp(a, "--thigh0-deg")) ss.thigh0 = x * DEG;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "args.h"
 #include "cli.h"
 #include "gaitdyn/core/anthro.h"
 #include "gaitdyn/io/model_json.h"
@@ -43,20 +44,6 @@ static const char* const names[] = {
     "--model", "--preset", "--mass", "--height", "--sex", "--anthro", "--thigh-length",
     "--shank-length", "--prosthesis-mass", "--prosthesis-length", "--prosthesis-com",
     "--prosthesis-inertia", "--foot-mass", "--foot-com-below-ankle", "--foot-inertia", NULL};
-
-/* a finite number > 0 (or >= 0 when zero_ok) with its unit for messages */
-static int number(const char* cmd, const char* opt, const char* s, const char* unit, int zero_ok,
-                  double* res) {
-  char* end = NULL;
-  double v = strtod(s, &end);
-  if (!*s || end == s || *end || !isfinite(v) || v < 0.0 || (!zero_ok && v == 0.0)) {
-    fprintf(stderr, "gaitdyn %s: %s: '%s' is not a %s number (%s)\n", cmd, opt, s,
-            zero_ok ? "non-negative" : "positive", unit);
-    return GD_EXIT_USAGE;
-  }
-  *res = v;
-  return 0;
-}
 
 /* one option with its value into o */
 static int take(opts* o, const char* cmd, const char* opt, const char* v) {
@@ -111,8 +98,10 @@ static int take(opts* o, const char* cmd, const char* opt, const char* v) {
   };
   for (size_t i = 0; i < sizeof num / sizeof num[0]; i++) {
     if (strcmp(opt, num[i].name)) continue;
-    int rc = number(cmd, opt, v, num[i].unit, num[i].zero_ok, num[i].dst);
-    if (rc) return rc;
+    /* a finite number > 0 (>= 0 when zero_ok) */
+    if (!gd_args_real(v, 0, INFINITY, num[i].zero_ok ? GD_ARGS_CLOSED : GD_ARGS_OPEN_LO, num[i].dst))
+      return gd_args_usage("gaitdyn %s: %s: '%s' is not a %s number (%s)\n", cmd, opt, v,
+                           num[i].zero_ok ? "non-negative" : "positive", num[i].unit);
     *num[i].flag = 1;
     if (num[i].has) *num[i].has = 1;
     return 0;

@@ -303,22 +303,3 @@ int gd_cli_grf_events(const char* cmd, const char* spec, double threshold, doubl
   gd_table_free(t);
   return rc;
 }
-
-int gd_cli_parse_num(const char* s, double* v) {
-  char* end;
-  if (!s) return 0;
-  *v = strtod(s, &end);
-  return end != s && *end == '\0' && isfinite(*v);
-}
-
-int gd_cli_parse_list(const char* s, double* v, size_t cap, size_t* n) {
-  char buf[65536];
-  *n = 0;
-  if (!s || strlen(s) >= sizeof buf) return 0;
-  strcpy(buf, s);
-  for (char* tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
-    if (*n >= cap || !gd_cli_parse_num(tok, &v[*n])) return 0;
-    (*n)++;
-  }
-  return *n > 0;
-}

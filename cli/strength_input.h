@@ -58,11 +58,4 @@ int gd_cli_grf_events(const char* cmd, const char* spec, double threshold, doubl
 /* Help lines of --grf and --grf-threshold. */
 extern const char gd_cli_grf_help[];
 
-/* A finite number from the whole of s (1), or 0. */
-int gd_cli_parse_num(const char* s, double* v);
-
-/* Comma-separated finite numbers into v[cap]; *n gets their count; 1 when
- * there is at least one and all parse, else 0. */
-int gd_cli_parse_list(const char* s, double* v, size_t cap, size_t* n);
-
 #endif
