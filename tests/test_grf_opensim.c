@@ -9,6 +9,7 @@
 
 #include "gaitdyn/io/grf_opensim.h"
 #include "core/internal.h"
+#include "opensim_subject01.h"
 #include "test.h"
 
 #define G 9.80665
@@ -347,19 +348,6 @@ static void test_alloc_failure(void) {
 
 /* ------------------------------------------------------- subject01 walk */
 
-#define S01 "opensim-gait2354-subject01/"
-
-/* body mass from the scale setup (<mass> of the subject) */
-static double subject_mass(void) {
-  FILE* f = fopen(gd_test_path(S01 "subject01_Setup_Scale.xml"), "r");
-  if (!f) return NAN;
-  static char buf[1 << 16];
-  size_t n = fread(buf, 1, sizeof buf - 1, f);
-  fclose(f);
-  buf[n] = '\0';
-  const char* m = strstr(buf, "<mass>");
-  return m ? strtod(m + 6, NULL) : NAN;
-}
 
 /* contact periods of a foot: starts/ends (sample indices) of runs of loaded samples */
 static size_t contacts(const gdGrf* g, size_t* on, size_t* off, size_t max) {
@@ -403,7 +391,7 @@ static void test_subject01(void) {
   if (s != GD_OK) return;
   s = gd_grf_read(gd_test_path(S01 "subject01_walk1_grf.mot"), NULL, bare, err, sizeof err);
   GD_CHECK_MSG(s == GD_OK, "%s", err);
-  double mass = subject_mass(), bw = mass * G;
+  double mass = s01_mass(), bw = mass * G;
   GD_CHECK_NEAR(mass, 72.6, 1e-9);
   printf("subject01: %.1f kg, body weight %.1f N\n", mass, bw);
   for (int sd = 0; sd < 2 && s == GD_OK; sd++) {

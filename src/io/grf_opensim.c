@@ -399,7 +399,7 @@ static gdStatus conventional_set(const gdTable* t, const char* name, gdExternalF
   strcpy(f->body, f->side == GD_GRF_RIGHT ? "calcn_r" : "calcn_l");
   strcpy(f->force_frame, "ground");
   strcpy(f->point_frame, "ground");
-  snprintf(f->name, sizeof f->name, "%s", f->force_id);
+  snprintf(f->name, sizeof f->name, "%.63s", f->force_id);
   char tx[160];
   snprintf(tx, sizeof tx, "%sx", f->torque_id);
   if (gd_table_find(t, tx) < 0) f->torque_id[0] = '\0';
@@ -407,20 +407,28 @@ static gdStatus conventional_set(const gdTable* t, const char* name, gdExternalF
   return GD_OK;
 }
 
-/* the conventional force sets of a .mot into el */
-static gdStatus conventional(const gdTable* t, gdExternalLoads* el, char* err, size_t err_sz) {
+gdStatus gd_extloads_from_columns(const gdTable* t, gdExternalLoads* el, char* err, size_t err_sz) {
+  if (!t || !el) return gdi_errf(err, err_sz, GD_ERR_ARG, "gd_extloads_from_columns: NULL argument");
   memset(el, 0, sizeof *el);
-  for (size_t j = 0; j < t->ncols; j++) {
+  const char* src = t->source ? t->source : "<table>";
+  gdStatus s = GD_OK;
+  for (size_t j = 0; s == GD_OK && j < t->ncols; j++) {
+    gdExternalForce f;
     int found;
-    GD_RETURN_IF(el->n >= GD_EXTLOADS_MAX_FORCES, GD_ERR_FORMAT, err, err_sz, "%s: more than %d force sets",
-                 t->source ? t->source : "<table>", GD_EXTLOADS_MAX_FORCES);
-    GD_TRY(conventional_set(t, t->col[j].name, &el->force[el->n], &found, err, err_sz));
-    el->n += (size_t)found;
+    s = conventional_set(t, t->col[j].name, &f, &found, err, err_sz);
+    if (s != GD_OK || !found) continue;
+    if (el->n == GD_EXTLOADS_MAX_FORCES)
+      s = gdi_errf(err, err_sz, GD_ERR_FORMAT, "%s: column '%s': more than %d force sets", src, t->col[j].name,
+                   GD_EXTLOADS_MAX_FORCES);
+    else
+      el->force[el->n++] = f;
   }
-  GD_RETURN_IF(el->n == 0, GD_ERR_NODATA, err, err_sz,
-               "%s: no ground reaction force columns (ground_force_vx, 1_ground_force_vx, ground_force_r_vx, ...)",
-               t->source ? t->source : "<table>");
-  return GD_OK;
+  if (s == GD_OK && el->n == 0)
+    s = gdi_errf(err, err_sz, GD_ERR_NODATA,
+                 "%s: no ground reaction force columns (ground_force_vx, 1_ground_force_vx, ground_force_r_vx, ...)",
+                 src);
+  if (s != GD_OK) memset(el, 0, sizeof *el);
+  return s;
 }
 
 gdStatus gd_grf_from_opensim_table(const gdTable* t, const gdExternalLoads* el, const char* xml_name,
@@ -434,7 +442,7 @@ gdStatus gd_grf_from_opensim_table(const gdTable* t, const gdExternalLoads* el, 
   GD_RETURN_IF(tc < 0, GD_ERR_FORMAT, err, err_sz, "%s: no time column", t->source ? t->source : "<table>");
   gdExternalLoads conv;
   if (!el) {
-    GD_TRY(conventional(t, &conv, err, err_sz));
+    GD_TRY(gd_extloads_from_columns(t, &conv, err, err_sz));
     el = &conv;
     xml_name = NULL;
   }

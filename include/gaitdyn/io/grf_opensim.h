@@ -65,10 +65,20 @@ GD_API gdStatus gd_extloads_parse(const char* data, size_t size, const char* nam
 /* gd_extloads_parse on a file (at most 16 MiB). */
 GD_API gdStatus gd_extloads_read(const char* path, gdExternalLoads* out, char* err, size_t err_sz);
 
+/* The description a bare .mot stands for: one ExternalForce per force set
+ * found under the conventional names (header comment), named after its
+ * force identifier, applied to calcn_r or calcn_l by the prefix, in ground,
+ * line 0; torque_identifier only when its x column exists. GD_ERR_FORMAT
+ * for a set whose foot the prefix does not tell or more than
+ * GD_EXTLOADS_MAX_FORCES sets, GD_ERR_NODATA when there is none (el left
+ * empty on error). */
+GD_API gdStatus gd_extloads_from_columns(const gdTable* t, gdExternalLoads* el, char* err, size_t err_sz);
+
 /* The feet from a .mot/.sto table (first column "time") and a description:
  * el NULL uses the conventional names. Every enabled force must be applied to
  * a foot, in the ground frame, with a point identifier, and its columns must
- * exist: otherwise GD_ERR_FORMAT / GD_ERR_UNSUPPORTED naming the element
+ * exist (xml_name NULL: messages name the force set and the table instead
+ * of the XML element): otherwise GD_ERR_FORMAT / GD_ERR_UNSUPPORTED naming the element
  * (xml_name:line: ExternalForce 'right': ...) and the column. */
 GD_API gdStatus gd_grf_from_opensim_table(const gdTable* t, const gdExternalLoads* el,
                                           const char* xml_name, const gdGrfOptions* opts,
