@@ -16,18 +16,18 @@
 # Each prints what it found and exits 1 on a violation.
 set -u
 layers=(core io gyro trial app)
-rank() { local i; for i in "${!layers[@]}"; do [ "${layers[$i]}" = "$1" ] && { echo "$i"; return; }; done; echo -1; }
+declare -A rank_of=([core]=0 [io]=1 [gyro]=2 [trial]=3 [app]=4)
 
 check_includes() {
   local src=$1 bad=0 n=0 f layer r inc il ir
   for layer in "${layers[@]}"; do
-    r=$(rank "$layer")
+    r=${rank_of[$layer]}
     for f in "$src"/src/"$layer"/*.[ch] "$src"/src/"$layer"/*/*.[ch] "$src"/include/gaitdyn/"$layer"/*.h; do
       [ -f "$f" ] || continue
       while IFS= read -r inc; do
         n=$((n + 1))
         il=${inc#gaitdyn/}; il=${il%%/*}
-        ir=$(rank "$il")
+        ir=${rank_of[$il]:--1}
         [ "$ir" -lt 0 ] && continue
         if [ "$ir" -gt "$r" ]; then
           echo "layer violation: ${f#$src/} ($layer) includes \"$inc\" ($il is above $layer)"
@@ -53,12 +53,12 @@ check_symbols() {
   done
   [ ${#owner[@]} -gt 0 ] || { echo "no objects listed in $list"; return 1; }
   for layer in "${layers[@]}"; do
-    r=$(rank "$layer")
+    r=${rank_of[$layer]}
     for s in $(objects_of "$list" "$layer" | xargs -r nm -u --format=posix 2>/dev/null |
                awk '$1 ~ /^gdi?_/ {print $1}' | sort -u); do
       l2=${owner[$s]:-}
       [ -z "$l2" ] && continue
-      if [ "$(rank "$l2")" -gt "$r" ]; then
+      if [ "${rank_of[$l2]}" -gt "$r" ]; then
         echo "layer violation: $layer uses $s, defined in $l2"
         bad=1
       fi
