@@ -32,9 +32,6 @@
 #include "gaitdyn/gyro/zupt.h"
 #include "core/internal.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 const gdAnalyzeSettings gd_analyze_default_settings = {
   {6.0, 2, 0.05},
@@ -122,7 +119,7 @@ static gdStatus cycle_curves(legRes* L) {
   const gdTrial* tr = &L->tr;
   const double* src[NQ] = {L->hip_angle, tr->knee, tr->tau_hip, L->knee_net, L->knee_power,
                            L->cap[0] ? L->cap[0]->percent : NULL, L->cap[1] ? L->cap[1]->percent : NULL};
-  double scale[NQ] = {180.0 / M_PI, 180.0 / M_PI, 1, 1, 1, 1, 1};
+  double scale[NQ] = {180.0 / GD_PI, 180.0 / GD_PI, 1, 1, 1, 1, 1};
   double sum[NQ][NCYCLE] = {{0}}, sum2[NQ][NCYCLE] = {{0}}, buf[NCYCLE];
   int ns = 0;
   for (size_t k = 0; k + 1 < L->nhs; k++) {
@@ -860,7 +857,7 @@ static gdStatus read_mot_kinematics(legInput* in, const char* path, char* err, s
   gdTable* t = NULL;
   GD_TRY(gd_opensim_read(path, &t, err, err_sz));
   gdStatus st = GD_OK;
-  double k = gd_opensim_in_degrees(t) ? M_PI / 180.0 : 1.0;
+  double k = gd_opensim_in_degrees(t) ? GD_PI / 180.0 : 1.0;
   long tc = gd_table_find(t, "time");
   long pc = gd_table_find(t, "pelvis_tilt");
   if (tc < 0) st = gdi_errf(err, err_sz, GD_ERR_FORMAT, "%s: no time column", path);

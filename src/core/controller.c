@@ -21,16 +21,15 @@
 #include "internal.h"
 
 /* N·m/deg -> N·m/rad and N·m/deg³ -> N·m/rad³ (set A is given per degree) */
-#define PER_DEG 57.295779513082321
+#define PER_DEG (180.0 / GD_PI)
 #define PER_DEG3 (PER_DEG * PER_DEG * PER_DEG)
-#define DEG 0.017453292519943295
 
 /* ------------------------------------------------------------------------ */
 /* parameter sets and defaults                                              */
 
 /* helpers for the tables: joint with linear spring/damper only, and guards */
 #define JOINT(k_, b_, te_deg) \
-  { GDI_R(k_), GDI_R(b_), GDI_R((te_deg)*DEG), GDI_R(0.0), GDI_R(0.0), 0, GD_IMP_ALWAYS }
+  { GDI_R(k_), GDI_R(b_), GDI_R((te_deg)*GD_DEG), GDI_R(0.0), GDI_R(0.0), 0, GD_IMP_ALWAYS }
 #define COND(sig, above_, thr) \
   { sig, above_, GDI_R(thr) }
 #define NOCOND \
@@ -42,14 +41,14 @@
      * 0.5 N·m/deg³ on (θa + 2°)³ only while θa < −2°; \
      * exit: ankle < −2° and ankle rate > 0 */ \
     {JOINT(3.7 * PER_DEG, 0.0, 8.0), \
-     {GDI_R(5.0 * PER_DEG), GDI_R(0.0), GDI_R(5.0 * DEG), GDI_R(0.5 * PER_DEG3), GDI_R(-2.0 * DEG), \
+     {GDI_R(5.0 * PER_DEG), GDI_R(0.0), GDI_R(5.0 * GD_DEG), GDI_R(0.5 * PER_DEG3), GDI_R(-2.0 * GD_DEG), \
       1, GD_IMP_ALWAYS}, \
-     {COND(GD_SIG_ANKLE_ANGLE, 0, -2.0 * DEG), COND(GD_SIG_ANKLE_RATE, 1, 0.0)}, \
+     {COND(GD_SIG_ANKLE_ANGLE, 0, -2.0 * GD_DEG), COND(GD_SIG_ANKLE_RATE, 1, 0.0)}, \
      0}, \
     /* stance 2: knee 2.53 N·m/deg + 7e-4 N·m/deg³ cubic about θe 16°; ankle \
      * k 5 N·m/deg, θe 10°; exit: foot unloaded (load < 0.05 BW) */ \
-    {{GDI_R(2.53 * PER_DEG), GDI_R(0.0), GDI_R(16.0 * DEG), GDI_R(7e-4 * PER_DEG3), \
-      GDI_R(16.0 * DEG), 0, GD_IMP_ALWAYS}, \
+    {{GDI_R(2.53 * PER_DEG), GDI_R(0.0), GDI_R(16.0 * GD_DEG), GDI_R(7e-4 * PER_DEG3), \
+      GDI_R(16.0 * GD_DEG), 0, GD_IMP_ALWAYS}, \
      JOINT(5.0 * PER_DEG, 0.0, 10.0), \
      {COND(GD_SIG_LOAD, 0, 0.05), NOCOND}, \
      0}, \
@@ -61,8 +60,8 @@
      0}, \
     /* swing 2: knee b 0.012 N·m·s/deg, spring 2.3 N·m/deg about 10° only \
      * while θk < 10°; ankle k 0.75 N·m/deg; exit: contact (load > 0.10 BW) */ \
-    {{GDI_R(2.3 * PER_DEG), GDI_R(0.012 * PER_DEG), GDI_R(10.0 * DEG), GDI_R(0.0), GDI_R(0.0), 0, \
-      GDI_R(10.0 * DEG)}, \
+    {{GDI_R(2.3 * PER_DEG), GDI_R(0.012 * PER_DEG), GDI_R(10.0 * GD_DEG), GDI_R(0.0), GDI_R(0.0), 0, \
+      GDI_R(10.0 * GD_DEG)}, \
      JOINT(0.75 * PER_DEG, 0.0, 0.0), \
      {COND(GD_SIG_LOAD, 1, 0.10), NOCOND}, \
      0}, \
@@ -74,7 +73,7 @@ const gdImpSettings gd_imp_set_b = {{
     /* early stance; exit: load > 0.25 BW and ankle > 6° */
     {JOINT(99.372, 3.180, 5.0),
      JOINT(19.874, 0.0, -2.0),
-     {COND(GD_SIG_LOAD, 1, 0.25), COND(GD_SIG_ANKLE_ANGLE, 1, 6.0 * DEG)},
+     {COND(GD_SIG_LOAD, 1, 0.25), COND(GD_SIG_ANKLE_ANGLE, 1, 6.0 * GD_DEG)},
      0},
     /* late stance; exit: load < 0.15 BW */
     {JOINT(99.372, 1.272, 8.0),
@@ -84,12 +83,12 @@ const gdImpSettings gd_imp_set_b = {{
     /* early swing; exit: knee > 50° and knee rate < 3 rad/s (as the source runs) */
     {JOINT(39.749, 0.063, 60.0),
      JOINT(7.949, 0.0, 25.0),
-     {COND(GD_SIG_KNEE_ANGLE, 1, 50.0 * DEG), COND(GD_SIG_KNEE_RATE, 0, 3.0)},
+     {COND(GD_SIG_KNEE_ANGLE, 1, 50.0 * GD_DEG), COND(GD_SIG_KNEE_RATE, 0, 3.0)},
      0},
     /* late swing; exit: load > 0.40 BW or knee < 30° */
     {JOINT(15.899, 3.816, 5.0),
      JOINT(7.949, 0.0, 15.0),
-     {COND(GD_SIG_LOAD, 1, 0.40), COND(GD_SIG_KNEE_ANGLE, 0, 30.0 * DEG)},
+     {COND(GD_SIG_LOAD, 1, 0.40), COND(GD_SIG_KNEE_ANGLE, 0, 30.0 * GD_DEG)},
      1},
 }};
 
@@ -102,18 +101,18 @@ const gdCtrlSettings gd_ctrl_default_settings = {
     .contact_load = GDI_R(0.10),     /* BW */
     .unload_load = GDI_R(0.05),      /* BW */
     .rate_filter = GDI_R(0.0),       /* 1/s, off */
-    .alpha0 = GDI_R(85.0 * DEG),     /* rad */
-    .c_d = GDI_R(5.0 * DEG),         /* rad/m */
-    .c_v = GDI_R(5.0 * DEG),         /* rad·s/m */
-    .dalpha_thr = GDI_R(8.0 * DEG),  /* rad */
+    .alpha0 = GDI_R(85.0 * GD_DEG),     /* rad */
+    .c_d = GDI_R(5.0 * GD_DEG),         /* rad/m */
+    .c_v = GDI_R(5.0 * GD_DEG),         /* rad·s/m */
+    .dalpha_thr = GDI_R(8.0 * GD_DEG),  /* rad */
     .clearance_ratio = GDI_R(0.9),   /* - */
     .k_flex = GDI_R(13.0),           /* N·m·s/rad */
     .passive_time = GDI_R(0.1),      /* s */
     .passive_rate_min = GDI_R(0.5),  /* rad/s */
-    .alpha_extend = GDI_R(80.0 * DEG),/* rad */
+    .alpha_extend = GDI_R(80.0 * GD_DEG),/* rad */
     .k_extend = GDI_R(30.0),         /* N·m/rad */
     .b_extend = GDI_R(1.5),          /* N·m·s/rad */
-    .theta_extend = GDI_R(5.0 * DEG),/* rad */
+    .theta_extend = GDI_R(5.0 * GD_DEG),/* rad */
     .rate_delay = GDI_R(0.1),        /* s */
     .k_h1 = GDI_R(5.5),              /* N·m·s/rad */
     .k_h2 = GDI_R(5.5),              /* N·m·s³/rad³ */
@@ -194,7 +193,7 @@ gdStatus gd_ctrl_check(const gdCtrlSettings* s, char* err, size_t err_sz) {
         "in [0, contact_load] (fraction of body weight)");
   CHECK(s->rate_filter >= 0, rate_filter, ">= 0 1/s (0 = off)");
   /* swing target and guards */
-  CHECK(s->alpha0 > 0 && s->alpha0 < GDI_R(3.14159265), alpha0, "in (0, 180) deg");
+  CHECK(s->alpha0 > 0 && s->alpha0 < GDI_R(GD_PI), alpha0, "in (0, 180) deg");
   CHECK(1, c_d, "a finite number");
   CHECK(1, c_v, "a finite number");
   CHECK(s->dalpha_thr >= 0, dalpha_thr, ">= 0");
@@ -203,7 +202,7 @@ gdStatus gd_ctrl_check(const gdCtrlSettings* s, char* err, size_t err_sz) {
   CHECK(s->k_flex >= 0, k_flex, ">= 0 N·m·s/rad");
   CHECK(s->passive_time >= 0, passive_time, ">= 0 s");
   CHECK(1, passive_rate_min, "a finite number (rad/s)");
-  CHECK(s->alpha_extend > 0 && s->alpha_extend < GDI_R(3.14159265), alpha_extend,
+  CHECK(s->alpha_extend > 0 && s->alpha_extend < GDI_R(GD_PI), alpha_extend,
         "in (0, 180) deg");
   CHECK(s->k_extend >= 0, k_extend, ">= 0 N·m/rad");
   CHECK(s->b_extend >= 0, b_extend, ">= 0 N·m·s/rad");

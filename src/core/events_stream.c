@@ -12,11 +12,10 @@
 #include "gaitdyn/core/events_stream.h"
 #include "gaitdyn/core/filter.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
 
 #define STREAM_RULES                                                                      \
-  .rate_hz = 100.0, .lowpass_hz = 15.0, .hysteresis = 20.0 * DEG, .max_confirm = 0.15,    \
-  .ms_min_rate = 50.0 * DEG, .to_max_rate = -20.0 * DEG, .to_refine = 0.0, .hs_max_rate = 0.0, \
+  .rate_hz = 100.0, .lowpass_hz = 15.0, .hysteresis = 20.0 * GD_DEG, .max_confirm = 0.15,    \
+  .ms_min_rate = 50.0 * GD_DEG, .to_max_rate = -20.0 * GD_DEG, .to_refine = 0.0, .hs_max_rate = 0.0, \
   .hs_min_delay = 0.05, .hs_window = 1.5, .to_window = 1.5, .ms_min_interval = 0.5
 
 const gdEventStreamSettings gd_events_stream_default_settings = {STREAM_RULES, .hs_zero_crossing = 0};

@@ -10,9 +10,6 @@
 
 #include "gaitdyn/core/filter.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 /* ----------------------------------------------------------------- design */
 
@@ -58,12 +55,12 @@ gdStatus gd_filter_design(gdFilter* f, gdFilterType type, int order, double cuto
   if (!(cutoff_hz > 0.0 && cutoff_hz < 0.5 * rate_hz)) return GD_ERR_DOMAIN;
 
   /* pre-warped bilinear constant: s = K (1 − z⁻¹)/(1 + z⁻¹) with ωc = 1 */
-  double K = 1.0 / tan(M_PI * cutoff_hz / rate_hz);
+  double K = 1.0 / tan(GD_PI * cutoff_hz / rate_hz);
 
   /* one section per conjugate pole pair, a = −2 Re(p_k) = 2 sin(π(2k − 1)/(2N)) */
   f->nsec = 0;
   for (int k = 1; k <= order / 2; k++) {
-    double a = 2.0 * sin(M_PI * (2.0 * k - 1.0) / (2.0 * order));
+    double a = 2.0 * sin(GD_PI * (2.0 * k - 1.0) / (2.0 * order));
     section2(&f->sec[f->nsec++], type, a, K);
   }
   /* odd order: the real pole −1 */
@@ -101,7 +98,7 @@ double gd_filter_step(gdFilter* f, double x) {
 }
 
 double gd_filter_gain(const gdFilter* f, double freq_hz, double rate_hz) {
-  double w = 2.0 * M_PI * freq_hz / rate_hz;
+  double w = 2.0 * GD_PI * freq_hz / rate_hz;
   double g = 1.0;
   for (int i = 0; i < f->nsec; i++) {
     const gdBiquad* q = &f->sec[i];
@@ -118,9 +115,9 @@ double gd_filter_zerolag_cutoff(gdFilterType type, int order, double cutoff_hz, 
   if (order < 1) order = 1;
   /* two passes square the magnitude: solve (1 + (w/wc)^(2N))^2 = 2 */
   double C = pow(sqrt(2.0) - 1.0, 1.0 / (2.0 * order));
-  double w = tan(M_PI * cutoff_hz / rate_hz);
+  double w = tan(GD_PI * cutoff_hz / rate_hz);
   w = type == GD_LOWPASS ? w / C : w * C;
-  return rate_hz / M_PI * atan(w);
+  return rate_hz / GD_PI * atan(w);
 }
 
 /* --------------------------------------------------------- differentiation */

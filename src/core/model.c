@@ -10,7 +10,6 @@
 #include "gaitdyn/core/model.h"
 #include "internal.h"
 
-#define GD_PI 3.14159265358979323846
 
 /* ---- defaults ----------------------------------------------------------- */
 

@@ -12,13 +12,12 @@
 #include "events_internal.h"
 #include "core/internal.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
 
 /* the rules both sensor kinds share (sources in events.h) */
 #define EVENT_RULES                                                                            \
-  .ms_lowpass_hz = 5.0, .ev_lowpass_hz = 30.0, .ms_min_rate = 50.0 * DEG, .ms_adapt = 0.8,     \
+  .ms_lowpass_hz = 5.0, .ev_lowpass_hz = 30.0, .ms_min_rate = 50.0 * GD_DEG, .ms_adapt = 0.8,     \
   .ms_min_interval = 0.5, .ms_min_drop = 0.6, .hs_window = 1.5, .hs_min_delay = 0.05,          \
-  .to_window = 1.5, .to_max_rate = -20.0 * DEG, .to_refine = 0.0, .to_zero_crossing = 0,       \
+  .to_window = 1.5, .to_max_rate = -20.0 * GD_DEG, .to_refine = 0.0, .to_zero_crossing = 0,       \
   .valley_prominence = 0.35, .min_swing = 0.1, .max_swing = 1.5
 
 /* shank: HS at the valley after mid-swing */

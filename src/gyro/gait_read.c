@@ -29,9 +29,6 @@
 #include "gaitdyn/io/io.h"
 #include "core/internal.h"
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 const gdGaitReadOptions gd_gait_read_default_options = {
     .rate_hz = 0.0,
@@ -190,7 +187,7 @@ static gdStatus find_columns(const gdTable* t, const char* path, long hline, int
     }
     if (!parse_gyro_name(name, strlen(name), &s, &g, &ax, &unit)) continue;
     double f;
-    if (!strcmp(unit, "dps") || !strcmp(unit, "deg_s")) f = M_PI / 180.0;
+    if (!strcmp(unit, "dps") || !strcmp(unit, "deg_s")) f = GD_PI / 180.0;
     else if (!strcmp(unit, "rad_s")) f = 1.0;
     else
       return gdi_errf(err, err_sz, GD_ERR_UNITS, "%s:%ld: column '%s': unknown unit '%s' (expected dps or rad_s)",
@@ -584,7 +581,7 @@ static void list_add(char* list, size_t sz, const char* name, size_t len) {
 static gdStatus find_imu_columns(const gdTable* t, const char* path, const stoHeader* h, gyroCol* gc, size_t* ng,
                                  int have[2][GD_NSEG][6], char* note, size_t note_sz, char* err, size_t err_sz) {
   static const char* const side_adj[2] = {"left", "right"};
-  double f = h->in_degrees ? M_PI / 180.0 : 1.0;
+  double f = h->in_degrees ? GD_PI / 180.0 : 1.0;
   size_t first[2][GD_NSEG] = {{0, 0, 0}, {0, 0, 0}};
   char all[200] = "", ignored[200] = "";
   size_t nignored = 0;

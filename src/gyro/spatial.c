@@ -12,11 +12,10 @@
 
 #include "core/internal.h"
 
-#define PI 3.14159265358979323846
 
 const gdSpatialSettings gd_spatial_default_settings = {
     .method = GD_STRIDE_AUTO,
-    .knee_min = 5.0 * PI / 180.0,
+    .knee_min = 5.0 * GD_PI / 180.0,
     .detrend = 1,
     .max_stride_time = 2.5,
     .rocker_radius = 0.0,
@@ -25,7 +24,7 @@ const gdSpatialSettings gd_spatial_default_settings = {
 
 const gdSpatialSettings gd_spatial_human_settings = {
     .method = GD_STRIDE_CHORD,
-    .knee_min = 5.0 * PI / 180.0,
+    .knee_min = 5.0 * GD_PI / 180.0,
     .detrend = 1,
     .max_stride_time = 2.5,
     .rocker_radius = NAN,

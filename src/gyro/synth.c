@@ -15,8 +15,6 @@
 
 #include "core/internal.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
 #define GRAVITY 9.81
 
 const gdSynthSettings gd_synth_default_settings = {
@@ -31,9 +29,9 @@ const gdSynthSettings gd_synth_default_settings = {
     .first_hs = 0.2,
     .stance_fraction = 0.6,
     .midstance_fraction = 0.5,
-    .knee_min = 5.0 * DEG,
-    .knee_midstance = 15.0 * DEG,
-    .swing_knee_peak = 60.0 * DEG,
+    .knee_min = 5.0 * GD_DEG,
+    .knee_midstance = 15.0 * GD_DEG,
+    .swing_knee_peak = 60.0 * GD_DEG,
     .hip_sway = 0.01,
     .sensor_pos_thigh = 0.5,
     .sensor_pos_shank = 0.5,
@@ -44,7 +42,7 @@ const gdSynthSettings gd_synth_default_settings = {
     .ankle_height = 0.08,
     .noise = {0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
     .human_foot = 0,
-    .knee_loading_peak = 18.0 * DEG,
+    .knee_loading_peak = 18.0 * GD_DEG,
 };
 
 const gdSynthSettings gd_synth_human_settings = {
@@ -59,9 +57,9 @@ const gdSynthSettings gd_synth_human_settings = {
     .first_hs = 0.2,
     .stance_fraction = 0.6,
     .midstance_fraction = 0.43,
-    .knee_min = 5.0 * DEG,
-    .knee_midstance = 15.0 * DEG,
-    .swing_knee_peak = 60.0 * DEG,
+    .knee_min = 5.0 * GD_DEG,
+    .knee_midstance = 15.0 * GD_DEG,
+    .swing_knee_peak = 60.0 * GD_DEG,
     .hip_sway = 0.01,
     .sensor_pos_thigh = 0.5,
     .sensor_pos_shank = 0.5,
@@ -72,7 +70,7 @@ const gdSynthSettings gd_synth_human_settings = {
     .ankle_height = 0.08,
     .noise = {0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
     .human_foot = 1,
-    .knee_loading_peak = 18.0 * DEG,
+    .knee_loading_peak = 18.0 * GD_DEG,
 };
 
 /* human foot: roll-over timing (fractions of the stride) and shape (Perry
@@ -80,8 +78,8 @@ const gdSynthSettings gd_synth_human_settings = {
  * metatarsal-head distances from the ankle per stature */
 #define HF_FLAT 0.08
 #define HF_RISE 0.33
-#define HF_PITCH_HS (18.0 * DEG)
-#define HF_PITCH_TO (57.0 * DEG)
+#define HF_PITCH_HS (18.0 * GD_DEG)
+#define HF_PITCH_TO (57.0 * GD_DEG)
 #define HF_HEEL 0.035
 #define HF_TOE 0.085
 #define HF_SLAP 0.0
@@ -510,10 +508,10 @@ static int human_prepare(walker* w, double kmin, double kpeak) {
   w->kq[0][2] = 0.0;
   w->kq[1][0] = kpeak;
   w->kq[1][1] = 0.0;
-  w->kq[1][2] = -0.5 * A * (PI / wb) * (PI / wb);
+  w->kq[1][2] = -0.5 * A * (GD_PI / wb) * (GD_PI / wb);
   w->kq[2][0] = kmin;
   w->kq[2][1] = 0.0;
-  w->kq[2][2] = 0.5 * A * (PI / d12) * (PI / d12);
+  w->kq[2][2] = 0.5 * A * (GD_PI / d12) * (GD_PI / d12);
   /* hip at the left HS from the left leg's HS knee */
   double tl = w->ths + 0.5 * T, fl, fr, hx[3], ax[3], ay[3], hy[3];
   cycle_start(w, GD_LEFT, tl + 1e-9 * T, &fl);
@@ -805,9 +803,9 @@ static double rng_gauss(rng* r) {
   }
   double u1 = rng_uniform(r), u2 = rng_uniform(r);
   double m = sqrt(-2.0 * log(u1));
-  r->spare = m * sin(2.0 * PI * u2);
+  r->spare = m * sin(2.0 * GD_PI * u2);
   r->has = 1;
-  return m * cos(2.0 * PI * u2);
+  return m * cos(2.0 * GD_PI * u2);
 }
 
 /* constant errors of one sensor channel */
@@ -914,7 +912,7 @@ static void walker_from_trial(walker* w, const gdSynthTrial* tr) {
   w->lt = tr->thigh_length;
   w->ls = tr->shank_length;
   w->ths = tr->first_hs;
-  w->w2 = 4.0 * PI / w->T;
+  w->w2 = 4.0 * GD_PI / w->T;
   w->tm = w->ths + w->fm * w->st * w->T;
   w->tp = w->tm;
   w->r2 = 0.25;
@@ -1054,7 +1052,7 @@ gdStatus gd_synth_walk(gdSynthTrial* tr, const gdSynthSettings* s) {
   w.lt = s->thigh_length;
   w.ls = s->shank_length;
   w.ths = s->first_hs;
-  w.w2 = 4.0 * PI / w.T;
+  w.w2 = 4.0 * GD_PI / w.T;
   w.tm = w.ths + w.fm * w.st * w.T;
   w.tp = w.tm;
   w.r2 = 0.25;
@@ -1082,7 +1080,7 @@ gdStatus gd_synth_walk(gdSynthTrial* tr, const gdSynthSettings* s) {
     if (human_prepare(&w, s->knee_min, s->knee_loading_peak) != 0) return GD_ERR_DOMAIN;
     if (solve_clearance_human(&w, s->swing_knee_peak) != 0) return GD_ERR_DOMAIN;
     knee_extremes(&w, &kmin, &kpeak);
-    if (!(kmin > 0.0) || kpeak < s->swing_knee_peak - 0.5 * DEG) return GD_ERR_DOMAIN;
+    if (!(kmin > 0.0) || kpeak < s->swing_knee_peak - 0.5 * GD_DEG) return GD_ERR_DOMAIN;
     hip_stats(&w, &w.h0, &w.b);
   } else {
     /* solve hip height, bob and clearance for the knee targets (alternating) */
@@ -1092,7 +1090,7 @@ gdStatus gd_synth_walk(gdSynthTrial* tr, const gdSynthSettings* s) {
     double Lm = w.rho + sqrt(w.lt * w.lt + e * e + 2.0 * w.lt * e * cos(s->knee_midstance));
     if (solve_clearance(&w, Lm, s->swing_knee_peak, s->knee_min) != 0) return GD_ERR_DOMAIN;
     knee_extremes(&w, &kmin, &kpeak); /* also prepares the swing joins */
-    if (kmin < 0.99 * s->knee_min || kpeak < s->swing_knee_peak - 0.5 * DEG) return GD_ERR_DOMAIN;
+    if (kmin < 0.99 * s->knee_min || kpeak < s->swing_knee_peak - 0.5 * GD_DEG) return GD_ERR_DOMAIN;
   }
   double msd = ms_delay(&w);
 
@@ -1142,7 +1140,7 @@ gdStatus gd_synth_walk(gdSynthTrial* tr, const gdSynthSettings* s) {
   double Rm[2][9];
   rotvec_matrix(Rm[0], s->mount_thigh);
   rotvec_matrix(Rm[1], s->mount_shank);
-  double oop = s->out_of_plane, wst = 2.0 * PI / w.T;
+  double oop = s->out_of_plane, wst = 2.0 * GD_PI / w.T;
 
   /* sample the walker (stance solver warm-started per leg) */
   double guess[2] = {0.0, 0.0};

@@ -8,17 +8,14 @@
 #include <math.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 const gdVirtualImuSettings gd_virtual_imu_default_settings = {
     .rotvec = {0, 0, 0},
-    .noise_sd = 0.7 * M_PI / 180.0,
+    .noise_sd = 0.7 * GD_PI / 180.0,
     .bias = {0, 0, 0},
     .bias_walk = 0.0,
-    .abduction_amp = 5.0 * M_PI / 180.0,
-    .axial_amp = 8.0 * M_PI / 180.0,
+    .abduction_amp = 5.0 * GD_PI / 180.0,
+    .axial_amp = 8.0 * GD_PI / 180.0,
     .stride_hz = 0.9,
     .seed = 1,
 };
@@ -88,7 +85,7 @@ static double rng_uniform(rng* r) {
 
 static double rng_normal(rng* r) {
   double u = rng_uniform(r), v = rng_uniform(r);
-  return sqrt(-2.0 * log(u)) * cos(2.0 * M_PI * v);
+  return sqrt(-2.0 * log(u)) * cos(2.0 * GD_PI * v);
 }
 
 /* ------------------------------------------------------------------------ */
@@ -104,7 +101,7 @@ void gd_virtual_imu_segment_angle(double* theta, const double* px, const double*
       continue;
     }
     /* unwrap against the last finite value */
-    if (isfinite(prev)) a += 2.0 * M_PI * round((prev - a) / (2.0 * M_PI));
+    if (isfinite(prev)) a += 2.0 * GD_PI * round((prev - a) / (2.0 * GD_PI));
     theta[i] = prev = a;
   }
 }
@@ -117,7 +114,7 @@ void gd_virtual_imu_axis(double axis[3], const gdVirtualImuSettings* s) {
 
 /* orientation of a free segment at sample i */
 static void seg_rot(double R[9], double theta, double t, const gdVirtualImuSettings* s) {
-  double w = 2.0 * M_PI * s->stride_hz;
+  double w = 2.0 * GD_PI * s->stride_hz;
   double abd = s->abduction_amp * sin(w * t);
   double ax = s->axial_amp * (sin(w * t + 1.0) + 0.3 * sin(2.0 * w * t + 0.4));
   double A[9], B[9], C[9];

@@ -5,7 +5,6 @@
 
 #include "io_internal.h"
 
-#define PI 3.14159265358979323846
 
 /* one unit: canonical suffix, quantity (units of one quantity convert into
  * each other), factor to the SI unit of that quantity */
@@ -25,11 +24,11 @@ static const unit_def units[GD_NUNIT] = {
   [GD_UNIT_MS] = {"ms", Q_TIME, 1e-3, GD_UNIT_S},
   [GD_UNIT_HZ] = {"Hz", Q_FREQ, 1.0, GD_UNIT_HZ},
   [GD_UNIT_RAD] = {"rad", Q_ANGLE, 1.0, GD_UNIT_RAD},
-  [GD_UNIT_DEG] = {"deg", Q_ANGLE, PI / 180.0, GD_UNIT_RAD},
+  [GD_UNIT_DEG] = {"deg", Q_ANGLE, GD_PI / 180.0, GD_UNIT_RAD},
   [GD_UNIT_RAD_S] = {"rad_s", Q_ANGVEL, 1.0, GD_UNIT_RAD_S},
-  [GD_UNIT_DPS] = {"dps", Q_ANGVEL, PI / 180.0, GD_UNIT_RAD_S},
+  [GD_UNIT_DPS] = {"dps", Q_ANGVEL, GD_PI / 180.0, GD_UNIT_RAD_S},
   [GD_UNIT_RAD_S2] = {"rad_s2", Q_ANGACC, 1.0, GD_UNIT_RAD_S2},
-  [GD_UNIT_DEG_S2] = {"deg_s2", Q_ANGACC, PI / 180.0, GD_UNIT_RAD_S2},
+  [GD_UNIT_DEG_S2] = {"deg_s2", Q_ANGACC, GD_PI / 180.0, GD_UNIT_RAD_S2},
   [GD_UNIT_M] = {"m", Q_LEN, 1.0, GD_UNIT_M},
   [GD_UNIT_MM] = {"mm", Q_LEN, 1e-3, GD_UNIT_M},
   [GD_UNIT_CM] = {"cm", Q_LEN, 1e-2, GD_UNIT_M},

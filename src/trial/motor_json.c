@@ -13,7 +13,7 @@
 #include "core/internal.h"
 #include "io/io_internal.h"
 
-#define GD_RPM (2.0 * 3.14159265358979323846 / 60.0) /* rad/s per rev/min */
+#define GD_RPM (2.0 * GD_PI / 60.0) /* rad/s per rev/min */
 #define MAX_FILE_BYTES ((size_t)1 << 20)
 
 static int alloc_failed = 0;

@@ -14,11 +14,10 @@
 #include "core/dynamics_internal.h"
 #include "core/internal.h"
 
-#define DEG 0.017453292519943295
 
 const gdSwingSettings gd_swing_default_settings = {
-    .thigh0 = -10.0 * DEG,     /* rad */
-    .knee0 = 40.0 * DEG,       /* rad */
+    .thigh0 = -10.0 * GD_DEG,     /* rad */
+    .knee0 = 40.0 * GD_DEG,       /* rad */
     .thigh_rate0 = 2.5,        /* rad/s */
     .knee_rate0 = 4.0,         /* rad/s */
     .valve = 1.0,              /* - */
@@ -28,7 +27,7 @@ const gdSwingSettings gd_swing_default_settings = {
     .stop_b = 5.0,             /* N·m·s/rad */
     .t_max = 0.8,              /* s */
     .hip = GD_HIP_PD,
-    .hip_target = 70.0 * DEG,  /* rad */
+    .hip_target = 70.0 * GD_DEG,  /* rad */
     .hip_kp = 40.0,            /* N·m/rad */
     .hip_kd = 5.0,             /* N·m·s/rad */
     .hip_max = 50.0,           /* N·m */
@@ -226,7 +225,7 @@ gdStatus gd_swing_init(gdSwingSim* sim, const gdModel* m, const gdSwingSettings*
   sim->r.toe_off_clearance = sim->last.clearance;
   sim->p_damper = NAN; /* power at the start of the previous interval: none yet */
   sim->alpha_prev = sim->last.leg_angle;
-  sim->passed_vertical = sim->last.leg_angle < 1.5707963267948966;
+  sim->passed_vertical = sim->last.leg_angle < (GD_PI / 2);
   return GD_OK;
 }
 
@@ -351,7 +350,7 @@ gdStatus gd_swing_step(gdSwingSim* sim) {
     finish(sim, GD_SWING_FAILED);
     return GD_ERR_NONFINITE;
   }
-  if (a < 1.5707963267948966) sim->passed_vertical = 1;
+  if (a < (GD_PI / 2)) sim->passed_vertical = 1;
   if (sim->passed_vertical && a > sim->alpha_prev) {
     finish(sim, GD_SWING_HEEL_STRIKE);
   } else if (sim->d.time >= sim->s.t_max - 1e-12) {

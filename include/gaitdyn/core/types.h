@@ -31,6 +31,11 @@ typedef float gdReal;
 typedef double gdReal;
 #endif
 
+/* π and the radians of a degree (double constants; C11 has no M_PI). The
+ * whole library spells them so: GD_DEG is the double nearest π/180. */
+#define GD_PI 3.14159265358979323846
+#define GD_DEG (GD_PI / 180.0)
+
 /* Result codes. Small, stable, with static message text. */
 typedef enum gdStatus {
   GD_OK = 0,          /* success */

@@ -17,7 +17,6 @@
 #include "core/internal.h"
 #include "io/io_internal.h"
 
-#define DEG 0.017453292519943295
 
 /* how a key maps to a field */
 typedef enum kind { K_REAL, K_ANGLE } kind;
@@ -89,10 +88,10 @@ static const struct {
   int signal;
   double factor;
 } signals[] = {
-    {"knee_angle_deg", GD_SIG_KNEE_ANGLE, DEG}, {"knee_angle_rad", GD_SIG_KNEE_ANGLE, 1},
-    {"knee_rate_deg_s", GD_SIG_KNEE_RATE, DEG}, {"knee_rate_rad_s", GD_SIG_KNEE_RATE, 1},
-    {"ankle_angle_deg", GD_SIG_ANKLE_ANGLE, DEG}, {"ankle_angle_rad", GD_SIG_ANKLE_ANGLE, 1},
-    {"ankle_rate_deg_s", GD_SIG_ANKLE_RATE, DEG}, {"ankle_rate_rad_s", GD_SIG_ANKLE_RATE, 1},
+    {"knee_angle_deg", GD_SIG_KNEE_ANGLE, GD_DEG}, {"knee_angle_rad", GD_SIG_KNEE_ANGLE, 1},
+    {"knee_rate_deg_s", GD_SIG_KNEE_RATE, GD_DEG}, {"knee_rate_rad_s", GD_SIG_KNEE_RATE, 1},
+    {"ankle_angle_deg", GD_SIG_ANKLE_ANGLE, GD_DEG}, {"ankle_angle_rad", GD_SIG_ANKLE_ANGLE, 1},
+    {"ankle_rate_deg_s", GD_SIG_ANKLE_RATE, GD_DEG}, {"ankle_rate_rad_s", GD_SIG_ANKLE_RATE, 1},
     {"load_bw", GD_SIG_LOAD, 1}, {"time_s", GD_SIG_TIME, 1},
 };
 #define NSIGNALS (sizeof signals / sizeof signals[0])
@@ -117,7 +116,7 @@ static gdStatus set_number(void* base, const keyspec* ks, const cJSON* v, const 
     return gdi_errf(err, err_sz, GD_ERR_ARG, "%s: key '%s': %g is out of range, expected %s %g%s",
                     name, path, x, ks->lo_open ? ">" : ">=", ks->lo, hi);
   }
-  *(gdReal*)((char*)base + ks->off) = (gdReal)(ks->k == K_ANGLE ? x * DEG : x);
+  *(gdReal*)((char*)base + ks->off) = (gdReal)(ks->k == K_ANGLE ? x * GD_DEG : x);
   return GD_OK;
 }
 

@@ -22,8 +22,6 @@
 #include "core/internal.h"
 #include "io/io_internal.h"
 
-#define GD_PI 3.14159265358979323846
-#define DEG (GD_PI / 180.0)
 #define MAX_FILE_BYTES ((size_t)1 << 20)
 
 /* ---- cJSON allocation hooks --------------------------------------------- */
@@ -229,11 +227,11 @@ static gdStatus get_damper(const ctx* c, const cJSON* obj, gdDamper* d) {
     return gdi_errf(c->err, c->err_sz, GD_ERR_FORMAT,
                     "%s: damper.law: '%s' is not one of none, viscous, orifice", c->what, law);
   const int on = d->law != GD_DAMPER_NONE;
-  double beta_deg = d->beta / DEG;
+  double beta_deg = d->beta / GD_DEG;
   GD_TRY(get_number(c, obj, p, "s_m", on, POS, &d->s));
   GD_TRY(get_number(c, obj, p, "b_m", on, POS, &d->b));
   GD_TRY(get_number(c, obj, p, "beta_deg", on, POS, &beta_deg));
-  d->beta = beta_deg * DEG;
+  d->beta = beta_deg * GD_DEG;
   GD_TRY(get_number(c, obj, p, "viscous_N_s_m", d->law == GD_DAMPER_VISCOUS, POS, &d->viscous));
   const int orf = d->law == GD_DAMPER_ORIFICE;
   GD_TRY(get_number(c, obj, p, "piston_area_m2", orf, POS, &d->piston_area));
@@ -300,12 +298,12 @@ static gdStatus from_root(const ctx* c, const cJSON* root, gdModel* m) {
   if (source) snprintf(m->source, sizeof m->source, "%s", source);
 
   /* scalars */
-  double kmin = m->knee_min / DEG, kmax = m->knee_max / DEG;
+  double kmin = m->knee_min / GD_DEG, kmax = m->knee_max / GD_DEG;
   GD_TRY(get_number(c, root, "", "gravity_m_s2", 0, POS, &m->gravity));
   GD_TRY(get_number(c, root, "", "knee_min_deg", 0, ANY, &kmin));
   GD_TRY(get_number(c, root, "", "knee_max_deg", 0, ANY, &kmax));
-  m->knee_min = kmin * DEG;
-  m->knee_max = kmax * DEG;
+  m->knee_min = kmin * GD_DEG;
+  m->knee_max = kmax * GD_DEG;
   if (da) GD_TRY(get_damper(c, da, &m->damper));
 
   /* prosthesis replaces the shank, then validation */
@@ -408,8 +406,8 @@ static cJSON* model_tree(const gdModel* m) {
   if (!cJSON_AddStringToObject(r, "name", name)) fail = 1;
   if (!cJSON_AddStringToObject(r, "source", source)) fail = 1;
   add_num(r, "gravity_m_s2", m->gravity, &fail);
-  add_num(r, "knee_min_deg", m->knee_min / DEG, &fail);
-  add_num(r, "knee_max_deg", m->knee_max / DEG, &fail);
+  add_num(r, "knee_min_deg", m->knee_min / GD_DEG, &fail);
+  add_num(r, "knee_max_deg", m->knee_max / GD_DEG, &fail);
   add_obj(r, "thigh", segment_json(&m->thigh, &fail), &fail);
   add_obj(r, "shank", segment_json(&m->shank, &fail), &fail);
   /* damper: the law and the values it uses */
@@ -422,7 +420,7 @@ static cJSON* model_tree(const gdModel* m) {
     if (dm->law != GD_DAMPER_NONE) {
       add_num(d, "s_m", dm->s, &fail);
       add_num(d, "b_m", dm->b, &fail);
-      add_num(d, "beta_deg", dm->beta / DEG, &fail);
+      add_num(d, "beta_deg", dm->beta / GD_DEG, &fail);
       if (dm->law == GD_DAMPER_VISCOUS) add_num(d, "viscous_N_s_m", dm->viscous, &fail);
       if (dm->law == GD_DAMPER_ORIFICE) {
         add_num(d, "piston_area_m2", dm->piston_area, &fail);
