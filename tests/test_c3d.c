@@ -319,6 +319,9 @@ static void test_type2_type4(void) {
   gd_c3d_close(c4);
 }
 
+/* header word 9: the data start block */
+static long in_data_start(const unsigned char* b) { return b[16] | (b[17] << 8); }
+
 /* open a modified memory copy; expect a clean error with a message */
 static void expect_error(const unsigned char* b, size_t n, const char* what, gdStatus want) {
   gdC3d* c = NULL;
@@ -545,8 +548,13 @@ static void test_synthetic(void) {
     GD_CHECK_NEAR(P[1], 0.20, 1e-9);
     GD_CHECK_NEAR(P[2], 0.0, 1e-9);
     gd_c3d_close(c);
-    /* one byte short of the data: a clean error */
-    expect_error(b, n - 512, "synthetic truncated", GD_ERR_FORMAT);
+    /* a block short of the data: the whole frames present, said; less than
+     * one frame: a clean error */
+    c = NULL;
+    GD_CHECK(gd_c3d_open_memory(&c, b, n - 512, "short.c3d", NULL, 0) == GD_OK);
+    GD_CHECK(c && gd_c3d_info(c)->frame_count < v[k].frames && strstr(gd_c3d_warnings(c), "whole frames"));
+    gd_c3d_close(c);
+    expect_error(b, (size_t)(in_data_start(b) - 1) * 512 + 10, "synthetic truncated", GD_ERR_FORMAT);
     free(b);
   }
 }
@@ -566,12 +574,14 @@ static void test_malformed(void) {
   size_t data_end = (size_t)(in->data_start - 1) * 512 +
                     (size_t)in->frame_count * ((size_t)in->point_count * 8 + (size_t)in->analog_count * 4 * 2);
   gd_c3d_close(c);
-  size_t cuts[] = {0, 100, 511, 512, 520, 700, 1024, 2000, 5000, data_end / 2, data_end - 1};
+  size_t cuts[] = {0, 100, 511, 512, 520, 700, 1024, 2000, 5000, (size_t)(in_data_start(orig) - 1) * 512 + 100};
   for (size_t k = 0; k < sizeof cuts / sizeof cuts[0]; k++) {
     char what[64];
     snprintf(what, sizeof what, "truncated at %zu", cuts[k]);
     expect_error(orig, cuts[k], what, GD_ERR_FORMAT);
   }
+  /* inside the data: the whole frames present are read, with a warning
+   * (tested in test_repairs) */
   /* exactly at the data end still reads */
   GD_CHECK(gd_c3d_open_memory(&c, orig, data_end, "ok.c3d", NULL, 0) == GD_OK);
   gd_c3d_close(c);
@@ -701,6 +711,164 @@ static void test_malformed(void) {
 }
 
 /* allocation failure at every allocation of an open: GD_ERR_NOMEM, no leak */
+/* the offset of parameter GROUP:NAME's record in b (its name-length byte),
+ * found through the handle's group id; 0 when absent */
+static size_t record_of(const gdC3d* c, const unsigned char* b, size_t n, const char* group, const char* name) {
+  const gdC3dParam* p = gd_c3d_param(c, group, name);
+  size_t len = strlen(name);
+  for (size_t i = 514; p && i + len < n; i++)
+    if (abs((signed char)b[i]) == (int)len && (signed char)b[i + 1] == p->group_id && !memcmp(b + i + 2, name, len))
+      return i;
+  return 0;
+}
+
+/* a memory copy with a change: opened, its warnings checked */
+static gdC3d* open_repaired(const unsigned char* b, size_t n, const char* what, const char* warning) {
+  gdC3d* c = NULL;
+  char err[512] = "";
+  gdStatus s = gd_c3d_open_memory(&c, b, n, "repaired.c3d", err, sizeof err);
+  GD_CHECK_MSG(s == GD_OK, "%s: %s", what, err);
+  if (s != GD_OK) return NULL;
+  GD_CHECK_MSG(strstr(gd_c3d_warnings(c), warning) != NULL, "%s: warnings '%s'", what, gd_c3d_warnings(c));
+  GD_CHECK(gd_c3d_info(c)->warning_count >= 1);
+  return c;
+}
+
+/* issue 13, deliverable 5: files other readers take are read, what was
+ * repaired is said, only what cannot be trusted is refused (real files
+ * modified in memory) */
+static void test_repairs(void) {
+  size_t n;
+  unsigned char* orig = slurp(gd_test_path(S "sample_03/gait-pig.c3d"), &n);
+  GD_CHECK(orig != NULL);
+  if (!orig) return;
+  unsigned char* b = malloc(n);
+  gdC3d* c0 = NULL;
+  GD_CHECK(gd_c3d_open_memory(&c0, orig, n, "ok.c3d", NULL, 0) == GD_OK);
+  if (!c0) goto out;
+  const gdC3dInfo* in0 = gd_c3d_info(c0);
+  GD_CHECK_EQ_INT(in0->warning_count, 0);
+  GD_CHECK(gd_c3d_warnings(c0)[0] == 0);
+  long nf = in0->frame_count, np = in0->point_count;
+  double* x0 = malloc(sizeof(double) * 3 * (size_t)(nf * np));
+  double* x1 = malloc(sizeof(double) * 3 * (size_t)(nf * np));
+  GD_CHECK(gd_c3d_read_points(c0, 0, nf, x0, NULL, NULL) == GD_OK);
+
+  /* 1. the parameter section runs past its declared block count but ends
+   * before the data start (Vicon Workstation 5.2): every parameter read */
+  memcpy(b, orig, n);
+  b[512 + 2] = 2;
+  gdC3d* c = open_repaired(b, n, "short block count", "past its declared 2 blocks");
+  if (c) {
+    GD_CHECK_EQ_INT(gd_c3d_info(c)->param_count, in0->param_count);
+    GD_CHECK(gd_c3d_read_points(c, 0, nf, x1, NULL, NULL) == GD_OK);
+    GD_CHECK(!memcmp(x0, x1, sizeof(double) * 3 * (size_t)(nf * np)));
+    printf("repaired: %s\n", gd_c3d_warnings(c));
+    gd_c3d_close(c);
+  }
+  /* ... but not one that runs into the data */
+  memcpy(b, orig, n);
+  put16le(b + 16, 4);
+  b[512 + 2] = 2;
+  expect_error(b, n, "parameters into the data", GD_ERR_FORMAT);
+
+  /* 2. a parameter whose dimensions overrun its record: an unused one is
+   * dropped (here ANALOG:DESCRIPTIONS, [50,30] made [50,255]) */
+  memcpy(b, orig, n);
+  size_t r = record_of(c0, b, n, "ANALOG", "DESCRIPTIONS");
+  GD_CHECK(r > 0);
+  if (r) {
+    size_t dims = r + 2 + 12 + 2 + 2;
+    GD_CHECK_EQ_INT(b[dims - 1], 2);
+    b[dims + 1] = 255;
+    c = open_repaired(b, n, "overrun ANALOG:DESCRIPTIONS", "ANALOG:DESCRIPTIONS [50,255] needs 12750 bytes");
+    if (c) {
+      GD_CHECK(gd_c3d_param(c, "ANALOG", "DESCRIPTIONS") == NULL);
+      GD_CHECK_EQ_INT(gd_c3d_info(c)->param_count, in0->param_count - 1);
+      GD_CHECK_EQ_INT(gd_c3d_info(c)->analog_count, in0->analog_count);
+      GD_CHECK(!strcmp(gd_c3d_analog_units(c, 2), gd_c3d_analog_units(c0, 2)));
+      gd_c3d_close(c);
+    }
+  }
+  /* ANALOG:UNITS [8,30] made [8,200], overrunning, with ANALOG:USED 0 (the analog data are
+   * then read as nothing): ignored */
+  memcpy(b, orig, n);
+  size_t ru = record_of(c0, b, n, "ANALOG", "UNITS"), ra = record_of(c0, b, n, "ANALOG", "USED");
+  GD_CHECK(ru > 0 && ra > 0);
+  if (ru && ra) {
+    b[ru + 2 + 5 + 2 + 2 + 1] = 200;
+    put16le(b + ra + 2 + 4 + 2 + 2, 0);
+    put16le(b + 4, 0); /* header: no analog words */
+    c = open_repaired(b, n, "overrun ANALOG:UNITS, USED 0", "(ANALOG:USED is 0)");
+    if (c) {
+      GD_CHECK_EQ_INT(gd_c3d_info(c)->analog_count, 0);
+      gd_c3d_close(c);
+    }
+    /* ANALOG:SCALE overrunning while the channels are in use: refused (the
+     * analog values cannot be decoded without it) */
+    memcpy(b, orig, n);
+    size_t rs = record_of(c0, b, n, "ANALOG", "SCALE");
+    GD_CHECK(rs > 0);
+    if (rs) {
+      b[rs + 2 + 5 + 2 + 2] = 250;
+      expect_error(b, n, "overrun ANALOG:SCALE", GD_ERR_FORMAT);
+      char err[512] = "";
+      gdC3d* d = NULL;
+      gd_c3d_open_memory(&d, b, n, "bad.c3d", err, sizeof err);
+      GD_CHECK_MSG(strstr(err, "ANALOG:SCALE [250] needs 1000 bytes") && strstr(err, "cannot be decoded"), "%s", err);
+    }
+  }
+
+  /* 3. fewer whole frames than POINT:FRAMES: the frames present are read */
+  {
+    size_t fb = (size_t)np * 8 + (size_t)in0->analog_count * (size_t)in0->analog_per_frame * 2;
+    size_t cut = (size_t)(in0->data_start - 1) * 512 + 100 * fb + fb / 2;
+    c = open_repaired(orig, cut, "truncated data", "holds 100 whole frames of the 142 declared");
+    if (c) {
+      GD_CHECK_EQ_INT(gd_c3d_info(c)->frame_count, 100);
+      GD_CHECK(gd_c3d_read_points(c, 0, 100, x1, NULL, NULL) == GD_OK);
+      GD_CHECK(!memcmp(x0, x1, sizeof(double) * 3 * (size_t)(100 * np)));
+      /* said in the converted table's metadata too */
+      gdTable* t = NULL;
+      GD_CHECK(gd_c3d_points_table(c, 1, &t, NULL, 0) == GD_OK);
+      const char* w = t ? gd_table_meta(t, "c3d_warnings") : NULL;
+      GD_CHECK(w && strstr(w, "whole frames"));
+      gd_table_free(t);
+      gd_c3d_close(c);
+    }
+  }
+
+  /* time convention: frame f at start_time + f / rate, start_time =
+   * (first frame - 1) / rate, 0 when the first frame is numbered 0; the
+   * table's time column agrees */
+  for (int first = 0; first <= 3; first += 3) {
+    memcpy(b, orig, n);
+    put16le(b + 6, (unsigned)first);
+    put16le(b + 8, (unsigned)(first + nf - 1));
+    gdC3d* d = NULL;
+    GD_CHECK(gd_c3d_open_memory(&d, b, n, "first.c3d", NULL, 0) == GD_OK);
+    if (!d) continue;
+    const gdC3dInfo* in = gd_c3d_info(d);
+    GD_CHECK_EQ_INT(in->first_frame, first);
+    GD_CHECK_NEAR(in->start_time, first ? (first - 1) / 50.0 : 0.0, 1e-12);
+    gdTable* t = NULL;
+    GD_CHECK(gd_c3d_points_table(d, 1, &t, NULL, 0) == GD_OK);
+    if (t) {
+      GD_CHECK_NEAR(t->col[1].v[0], in->start_time, 1e-12);
+      GD_CHECK_NEAR(t->col[1].v[10], in->start_time + 10 / 50.0, 1e-12);
+      GD_CHECK_NEAR(t->col[0].v[0], first, 0);
+    }
+    gd_table_free(t);
+    gd_c3d_close(d);
+  }
+  free(x0);
+  free(x1);
+out:
+  gd_c3d_close(c0);
+  free(b);
+  free(orig);
+}
+
 static void test_nomem(void) {
   size_t n;
   unsigned char* orig = slurp(gd_test_path(S "sample_03/gait-pig.c3d"), &n);
@@ -746,6 +914,7 @@ int main(void) {
   test_gait_pig();
   test_type2_type4();
   test_malformed();
+  test_repairs();
   test_nomem();
   return gd_test_result();
 }

@@ -18,6 +18,7 @@
  * parsed and decoded once at open. */
 #include <ctype.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -58,10 +59,33 @@ struct gdC3d {
   double* analog; /* samples*channels */
   gdC3dEvent* events;
   gdC3dPlate* plates;
+  char warn[2048]; /* what was repaired, one line each */
+  struct damaged {
+    int gid;
+    char name[129];
+    int ndim, dim[7];
+    size_t need, have;
+  } damaged[16]; /* parameters whose data overrun their record (dropped) */
+  int ndamaged;
 };
 
 /* ------------------------------------------------------------------------ */
 /* small helpers */
+
+/* add a line to the handle's warnings (what was repaired); cut when full */
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static void warnf(gdC3d* c, const char* fmt, ...) {
+  size_t n = strlen(c->warn);
+  if (n + 2 >= sizeof c->warn) return;
+  if (n) c->warn[n++] = '\n';
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(c->warn + n, sizeof c->warn - n, fmt, ap);
+  va_end(ap);
+  c->info.warning_count++;
+}
 
 static void* arena_alloc(gdC3d* c, size_t n) {
   arenaChunk* a = gdi_malloc(sizeof(arenaChunk) + n + 16);
@@ -135,13 +159,19 @@ static double rd_f32(const gdC3d* c, size_t off) {
 /* ------------------------------------------------------------------------ */
 /* parameter section */
 
-static gdStatus parse_params(gdC3d* c, size_t pstart, char* err, size_t err_sz) {
+/* The records are read up to the declared block count, or on to the data
+ * start of the header when they run past it (Vicon Workstation 5.2 writes
+ * such files: said in a warning). A parameter whose dimensions need more data
+ * than its record holds is dropped and listed in c->damaged (parse() decides
+ * whether the file can be read without it). */
+static gdStatus parse_params(gdC3d* c, size_t pstart, size_t data_off, char* err, size_t err_sz) {
   const char* fn = c->name;
   const unsigned char* b = c->buf;
-  size_t limit = c->size;
+  size_t limit = c->size, declared = c->size, reached = pstart + 4;
   int nblocks = b[pstart + 2];
   c->info.param_blocks = nblocks;
-  if (nblocks > 0 && pstart + (size_t)nblocks * BLOCK < limit) limit = pstart + (size_t)nblocks * BLOCK;
+  if (nblocks > 0 && pstart + (size_t)nblocks * BLOCK < limit) declared = limit = pstart + (size_t)nblocks * BLOCK;
+  if (data_off > limit) limit = data_off < c->size ? data_off : c->size;
 
   /* first pass: count records so arrays can be sized */
   int cap_groups = 0, cap_params = 0;
@@ -169,6 +199,7 @@ static gdStatus parse_params(gdC3d* c, size_t pstart, char* err, size_t err_sz) 
                    "%s: byte %zu: next-record pointer %d points outside the parameter section", fn, q, off);
       size_t body = q + 2;
       size_t body_end = off > 0 ? next : limit;
+      size_t rec_end = off > 0 ? next : body + 1; /* the last record: to the end of its data */
       if (gid < 0) {
         /* group: description length and text (clamped to the record) */
         if (pass == 1) {
@@ -200,10 +231,19 @@ static gdStatus parse_params(gdC3d* c, size_t pstart, char* err, size_t err_sz) 
         for (int k = 0; k < ndim; k++) count *= b[body + 2 + k];
         size_t data = body + 2 + (size_t)ndim;
         size_t nbytes = count * (size_t)abs(type);
-        GD_RETURN_IF(nbytes > body_end - data, GD_ERR_FORMAT, err, err_sz,
-                     "%s: byte %zu: parameter data (%zu bytes) run past the record end (byte %zu)", fn,
-                     data, nbytes, body_end);
-        if (pass == 1) {
+        if (off == 0) rec_end = data + (nbytes < body_end - data ? nbytes : body_end - data);
+        if (nbytes > body_end - data) {
+          if (pass == 1 && c->ndamaged < (int)(sizeof c->damaged / sizeof c->damaged[0])) {
+            struct damaged* d = &c->damaged[c->ndamaged++];
+            d->gid = gid;
+            memcpy(d->name, b + p + 2, (size_t)n);
+            d->name[n] = 0;
+            d->ndim = ndim;
+            for (int k = 0; k < ndim; k++) d->dim[k] = b[body + 2 + k];
+            d->need = nbytes;
+            d->have = body_end - data;
+          }
+        } else if (pass == 1) {
           gdC3dParam* pr = &c->params[np];
           char* name = arena_strndup(c, b + p + 2, (size_t)n);
           if (!name) return gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", fn);
@@ -232,8 +272,9 @@ static gdStatus parse_params(gdC3d* c, size_t pstart, char* err, size_t err_sz) 
             pr->values = v;
           }
         }
-        np++;
+        if (nbytes <= body_end - data) np++;
       }
+      if (rec_end > reached) reached = rec_end;
       if (off == 0) break;
       p = next;
     }
@@ -244,6 +285,11 @@ static gdStatus parse_params(gdC3d* c, size_t pstart, char* err, size_t err_sz) 
       c->info.param_count = np;
     }
   }
+  if (reached > declared)
+    warnf(c,
+          "the parameter section runs to byte %zu, past its declared %d blocks (byte %zu), and ends before the data "
+          "start: read in full",
+          reached, nblocks, declared);
   /* resolve group names */
   for (int i = 0; i < c->info.param_count; i++) {
     c->params[i].group = "";
@@ -610,6 +656,37 @@ static gdStatus load_plates(gdC3d* c) {
 /* ------------------------------------------------------------------------ */
 /* open */
 
+/* A parameter dropped because its data overrun its record: refused when the
+ * data cannot be decoded without it (POINT USED/SCALE/RATE/DATA_START/FRAMES;
+ * ANALOG USED/RATE/SCALE/OFFSET/GEN_SCALE/FORMAT while analog channels are
+ * used), else a warning. */
+static gdStatus check_damaged(gdC3d* c, long ach, long h_analog, char* err, size_t err_sz) {
+  static const char* const point_need[] = {"USED", "SCALE", "RATE", "DATA_START", "FRAMES", NULL};
+  static const char* const analog_need[] = {"USED", "RATE", "SCALE", "OFFSET", "GEN_SCALE", "FORMAT", NULL};
+  for (int i = 0; i < c->ndamaged; i++) {
+    const struct damaged* d = &c->damaged[i];
+    const char* g = "?";
+    for (int k = 0; k < c->info.group_count; k++)
+      if (c->groups[k].id == d->gid) g = c->groups[k].name;
+    char dims[48] = "";
+    size_t n = 0;
+    for (int k = 0; k < d->ndim && n < sizeof dims; k++)
+      n += (size_t)snprintf(dims + n, sizeof dims - n, k ? ",%d" : "[%d", d->dim[k]);
+    if (n && n < sizeof dims) snprintf(dims + n, sizeof dims - n, "]");
+    int need = 0;
+    for (int k = 0; ieq(g, "POINT") && point_need[k]; k++) need |= ieq(d->name, point_need[k]);
+    for (int k = 0; ieq(g, "ANALOG") && (ach > 0 || h_analog > 0) && analog_need[k]; k++)
+      need |= ieq(d->name, analog_need[k]);
+    GD_RETURN_IF(need, GD_ERR_FORMAT, err, err_sz,
+                 "%s: %s:%s %s needs %zu bytes of data but its record holds %zu: the data cannot be decoded without "
+                 "it",
+                 c->name, g, d->name, dims, d->need, d->have);
+    warnf(c, "%s:%s %s needs %zu bytes of data but its record holds %zu: ignored%s", g, d->name, dims, d->need, d->have,
+          ieq(g, "ANALOG") && ach == 0 ? " (ANALOG:USED is 0)" : "");
+  }
+  return GD_OK;
+}
+
 static gdStatus parse(gdC3d* c, char* err, size_t err_sz) {
   const char* fn = c->name;
   const unsigned char* b = c->buf;
@@ -627,7 +704,8 @@ static gdStatus parse(gdC3d* c, char* err, size_t err_sz) {
                fn, pstart + 3, proc);
   c->info.processor = (gdC3dProcessor)proc;
   c->info.header_param_block = pb;
-  GD_TRY(parse_params(c, pstart, err, err_sz));
+  size_t hdr_data = (size_t)rd_u16(c, 16);
+  GD_TRY(parse_params(c, pstart, hdr_data > 1 ? (hdr_data - 1) * BLOCK : 0, err, err_sz));
 
   /* header words (1-based word w at byte 2(w-1)) */
   long h_points = (long)rd_u16(c, 2);
@@ -695,6 +773,7 @@ static gdStatus parse(gdC3d* c, char* err, size_t err_sz) {
                  "%s: %ld analog channels but %ld samples per frame (ANALOG:RATE %g Hz, POINT:RATE %g Hz)", fn,
                  ach, aper, arate, c->info.point_rate);
   }
+  GD_TRY(check_damaged(c, ach, h_analog, err, err_sz));
   c->info.analog_count = (int)ach;
   c->info.analog_per_frame = (int)aper;
   c->info.analog_rate = c->info.point_rate * (double)aper;
@@ -711,10 +790,18 @@ static gdStatus parse(gdC3d* c, char* err, size_t err_sz) {
   size_t doff = (size_t)(start - 1) * BLOCK;
   GD_RETURN_IF(doff > c->size, GD_ERR_FORMAT, err, err_sz,
                "%s: data start block %ld lies beyond the end of the file (%zu bytes)", fn, start, c->size);
-  GD_RETURN_IF(frame_bytes > 0 && (size_t)frames > (c->size - doff) / frame_bytes, GD_ERR_FORMAT, err, err_sz,
-               "%s: byte %zu: truncated data: %ld frames of %zu bytes need %.0f bytes, the file has %zu after "
-               "the data start",
-               fn, doff, frames, frame_bytes, (double)frames * (double)frame_bytes, c->size - doff);
+  if (frame_bytes > 0 && (size_t)frames > (c->size - doff) / frame_bytes) {
+    size_t whole = (c->size - doff) / frame_bytes;
+    GD_RETURN_IF(whole == 0, GD_ERR_FORMAT, err, err_sz,
+                 "%s: byte %zu: truncated data: %ld frames of %zu bytes need %.0f bytes, the file has %zu after "
+                 "the data start, not one whole frame",
+                 fn, doff, frames, frame_bytes, (double)frames * (double)frame_bytes, c->size - doff);
+    warnf(c, "the data section holds %zu whole frames of the %ld declared (%zu bytes after the data start, %zu per "
+             "frame): read the %zu present",
+          whole, frames, c->size - doff, frame_bytes, whole);
+    frames = (long)whole;
+    c->info.frame_count = frames;
+  }
   size_t nf = (size_t)frames;
 
   /* labels */
@@ -885,6 +972,8 @@ gdStatus gd_c3d_open(gdC3d** out, const char* path, char* err, size_t err_sz) {
 const gdC3dInfo* gd_c3d_info(const gdC3d* c) { return c ? &c->info : NULL; }
 
 const char* gd_c3d_name(const gdC3d* c) { return c ? c->name : ""; }
+
+const char* gd_c3d_warnings(const gdC3d* c) { return c ? c->warn : ""; }
 
 const char* gd_c3d_point_label(const gdC3d* c, int i) {
   if (!c || i < 0 || i >= c->info.point_count) return "";
@@ -1061,7 +1150,7 @@ gdStatus gd_c3d_points_table(const gdC3d* c, int markers_only, gdTable** out, ch
   for (size_t f = 0; f < nf; f++) {
     double fr = (double)(in->first_frame + (long)f);
     row[0] = fr;
-    row[1] = (fr - 1.0) / in->point_rate;
+    row[1] = in->start_time + (double)f / in->point_rate;
     for (size_t j = 0; j < nsel; j++)
       for (int k = 0; k < 3; k++) row[2 + 3 * j + (size_t)k] = c->xyz[3 * (f * np + (size_t)sel[j]) + (size_t)k] * uf;
     if ((s = gd_table_append_row(t, row, 0)) != GD_OK) goto fail;
@@ -1072,6 +1161,14 @@ gdStatus gd_c3d_points_table(const gdC3d* c, int markers_only, gdTable** out, ch
     if ((s = gd_table_set_meta(t, "DataRate", v)) != GD_OK) goto fail;
     if ((s = gd_table_set_meta(t, "Units", u)) != GD_OK) goto fail;
     if ((s = gd_table_set_meta(t, "source", c->name)) != GD_OK) goto fail;
+    if (c->warn[0]) {
+      /* one line of metadata: the warnings joined by "; " */
+      char w[sizeof c->warn];
+      snprintf(w, sizeof w, "%s", c->warn);
+      for (char* q = w; *q; q++)
+        if (*q == '\n') *q = ';';
+      if ((s = gd_table_set_meta(t, "c3d_warnings", w)) != GD_OK) goto fail;
+    }
     /* the table's source names the file in later messages */
     size_t ln = strlen(c->name);
     t->source = gdi_malloc(ln + 1);

@@ -20,7 +20,12 @@
  * Units: point coordinates are returned in the file's POINT:UNITS (usually
  * mm) and gdC3dInfo.point_to_m converts them to metres; analog values in
  * ANALOG:UNITS per channel; force-plate output is SI (N, N·m, m), lab frame.
- * Frame indices are 0-based from the header's first frame. */
+ * Frame indices are 0-based from the header's first frame; frame f is at
+ * time start_time + f / point_rate, analog sample k at start_time +
+ * k / analog_rate (docs/c3d.md).
+ *
+ * What cannot be trusted is refused; what can be repaired is read and said in
+ * gd_c3d_warnings (the reader never prints). */
 #ifndef GAITDYN_C3D_H
 #define GAITDYN_C3D_H
 
@@ -58,8 +63,10 @@ typedef struct gdC3dInfo {
   int point_count;          /* POINT:USED */
   double point_rate;        /* frames per second (Hz) */
   long first_frame;         /* header first frame (1-based, as stored) */
-  long frame_count;         /* number of frames in the data section */
-  double start_time;        /* s, time of the first frame: (first_frame-1)/rate */
+  long frame_count;         /* frames read (the whole frames present when the data section is
+                               shorter than declared: see gd_c3d_warnings) */
+  double start_time;        /* s, time of the first frame: (first_frame - 1) / rate, 0 when the
+                               first frame is numbered 0 (docs/c3d.md: time convention) */
   char point_units[8];      /* POINT:UNITS, e.g. "mm" ("" if absent) */
   double point_to_m;        /* metres per point unit (0.001 for mm; 1 if unknown) */
   int analog_count;         /* ANALOG:USED channels */
@@ -73,6 +80,7 @@ typedef struct gdC3dInfo {
   int param_blocks;         /* parameter section size in 512-byte blocks */
   int data_start;           /* first data block (1-based) */
   int max_gap;              /* header: maximum interpolation gap, frames */
+  int warning_count;        /* lines in gd_c3d_warnings (what the reader repaired) */
 } gdC3dInfo;
 
 /* one parameter, decoded to host representation (pointers owned by the
@@ -134,6 +142,14 @@ GD_API void gd_c3d_close(gdC3d* c);
 
 /* The path (or memory name) the handle was opened with, for messages. */
 GD_API const char* gd_c3d_name(const gdC3d* c);
+
+/* What the reader repaired, one line per repair ("" when nothing): a
+ * parameter section running past its declared block count but ending before
+ * the data start (read in full); a parameter whose dimensions overrun its
+ * record (dropped; refused when the data cannot be decoded without it); a
+ * data section holding fewer whole frames than declared (the frames present
+ * are read). Valid until gd_c3d_close. */
+GD_API const char* gd_c3d_warnings(const gdC3d* c);
 
 /* Summary of the file; never NULL for a valid handle. */
 GD_API const gdC3dInfo* gd_c3d_info(const gdC3d* c);
@@ -200,14 +216,17 @@ GD_API gdStatus gd_c3d_read_plate(const gdC3d* c, int i, long first, long nsampl
                                   double fz_min, double* force, double* moment, double* cop);
 
 /* Point trajectories as a new gdTable (free with gd_table_free): columns
- * "frame" (the file's frame numbers), "time_s" (frame_number - 1) / rate,
+ * "frame" (the file's frame numbers), "time_s" (start_time + index / rate:
+ * (frame_number - 1) / rate, or frame_number / rate when the first frame is 0),
  * then per point LABEL the triple "LABEL_x_<u>", "LABEL_y_<u>", "LABEL_z_<u>"
  * with u the POINT:UNITS (mm, cm or m; mm when absent or unknown), invalid
  * samples NaN. Labels are made unique and blanks become '_'. markers_only:
  * 1 leaves out the points that POINT:ANGLES, FORCES, MOMENTS, POWERS and
  * SCALARS name (Plug-in Gait outputs stored as points); 0 keeps them with
  * names "LABEL_x" etc. (no unit suffix: their units are not lengths).
- * Metadata: DataRate, Units, source. GD_ERR_NOMEM, GD_ERR_NODATA (no point). */
+ * Metadata: DataRate, Units, source, and c3d_warnings (gd_c3d_warnings joined
+ * by "; ") when the reader repaired something. GD_ERR_NOMEM, GD_ERR_NODATA
+ * (no point). */
 GD_API gdStatus gd_c3d_points_table(const gdC3d* c, int markers_only, gdTable** out, char* err,
                                     size_t err_sz);
 
