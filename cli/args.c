@@ -24,6 +24,18 @@ static int real_span(const char* s, const char* stop, double lo, double hi, int 
   return 1;
 }
 
+const char* gd_args_value(int argc, char** argv, int* i, const char* name, int* missing) {
+  const size_t len = strlen(name);
+  if (strncmp(argv[*i], name, len)) return NULL;
+  if (argv[*i][len] == '=') return argv[*i] + len + 1;
+  if (argv[*i][len] != '\0') return NULL;
+  if (*i + 1 >= argc) {
+    if (missing) *missing = 1;
+    return NULL;
+  }
+  return argv[++*i];
+}
+
 int gd_args_real(const char* s, double lo, double hi, int open, double* x) {
   return s && real_span(s, s + strlen(s), lo, hi, open, x);
 }

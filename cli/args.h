@@ -12,6 +12,11 @@
 /* Bounds of a real option: lo <= x <= hi, each end made strict by a flag. */
 enum { GD_ARGS_CLOSED = 0, GD_ARGS_OPEN_LO = 1, GD_ARGS_OPEN_HI = 2 };
 
+/* The value of the option at argv[*i] when it is `name`: "--x V" (*i then
+ * moves on to V) or "--x=V". NULL when argv[*i] is another argument, or when
+ * it is `name` without a value after it (then *missing, if given, is set). */
+const char* gd_args_value(int argc, char** argv, int* i, const char* name, int* missing);
+
 /* A finite number from the whole of s (1), or 0 (s NULL or empty too). */
 int gd_args_number(const char* s, double* x);
 

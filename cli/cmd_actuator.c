@@ -72,19 +72,6 @@ typedef struct opts {
   int nin, help;
 } opts;
 
-static const char* take(int argc, char** argv, int* i, const char* name, int* missing) {
-  size_t len = strlen(name);
-  if (strncmp(argv[*i], name, len)) return NULL;
-  if (argv[*i][len] == '=') return argv[*i] + len + 1;
-  if (argv[*i][len] != '\0') return NULL;
-  if (*i + 1 >= argc) {
-    *missing = 1;
-    return NULL;
-  }
-  (*i)++;
-  return argv[*i];
-}
-
 /* this command's options out of argv; --mass/--height are passed on to the model when both are given */
 static int parse_opts(int* argc, char** argv, opts* o) {
   int w = 1;
@@ -97,7 +84,7 @@ static int parse_opts(int* argc, char** argv, opts* o) {
       o->help = 1;
       continue;
     }
-#define OPT(name) ((v = take(*argc, argv, &i, name, &missing)) != NULL)
+#define OPT(name) ((v = gd_args_value(*argc, argv, &i, name, &missing)) != NULL)
     if (OPT("--motor")) o->motor = v;
     else if (OPT("--output") || OPT("-o")) o->out = v;
     else if (OPT("--joint")) o->joint = v;

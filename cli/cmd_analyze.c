@@ -56,15 +56,6 @@ static void help(FILE* f) {
           gd_cli_model_help);
 }
 
-/* value of --opt V or --opt=V at argv[*i] (advances *i), or NULL */
-static const char* opt_value(int argc, char** argv, int* i, const char* name) {
-  size_t n = strlen(name);
-  if (strncmp(argv[*i], name, n)) return NULL;
-  if (argv[*i][n] == '=') return argv[*i] + n + 1;
-  if (argv[*i][n] == 0 && *i + 1 < argc) return argv[++*i];
-  return NULL;
-}
-
 int gd_cmd_analyze(int argc, char** argv) {
   for (int i = 1; i < argc; i++)
     if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
@@ -78,9 +69,10 @@ int gd_cmd_analyze(int argc, char** argv) {
     const char* v;
     int j = i;
     /* a bad mass or height is reported by gd_cli_model_parse below */
-    if ((v = opt_value(argc, argv, &j, "--mass"))) (void)gd_args_number(v, &s.subject.mass);
-    else if ((v = opt_value(argc, argv, &j, "--height"))) (void)gd_args_number(v, &s.subject.height);
-    else if ((v = opt_value(argc, argv, &j, "--sex"))) s.subject.sex = (v[0] == 'f' || v[0] == 'F') ? GD_MVT_FEMALE : GD_MVT_MALE;
+    if ((v = gd_args_value(argc, argv, &j, "--mass", NULL))) (void)gd_args_number(v, &s.subject.mass);
+    else if ((v = gd_args_value(argc, argv, &j, "--height", NULL))) (void)gd_args_number(v, &s.subject.height);
+    else if ((v = gd_args_value(argc, argv, &j, "--sex", NULL)))
+      s.subject.sex = (v[0] == 'f' || v[0] == 'F') ? GD_MVT_FEMALE : GD_MVT_MALE;
   }
   gdModel m;
   int rc = gd_cli_model_parse(&argc, argv, "analyze", &m);
@@ -99,20 +91,20 @@ int gd_cmd_analyze(int argc, char** argv) {
       v = !strncmp(a, "--output=", 9) ? a + 9 : i + 1 < argc ? argv[++i] : NULL;
       if (!v) goto missing;
       outdir = v;
-    } else if ((v = opt_value(argc, argv, &i, "--cutoff"))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--cutoff", NULL))) {
       if (!gd_args_real(v, 0, INFINITY, GD_ARGS_CLOSED, &s.trial.cutoff_hz)) {
         free(inputs);
         return gd_args_usage("gaitdyn analyze: --cutoff '%s': expected a cut-off in Hz >= 0\n", v);
       }
-    } else if ((v = opt_value(argc, argv, &i, "--age-group"))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--age-group", NULL))) {
       if (gd_mvt_age_parse(v, &s.subject.age) != GD_OK) {
         fprintf(stderr, "gaitdyn analyze: --age-group '%s': expected 18-25, 55-65 or 65+\n", v);
         free(inputs);
         return GD_EXIT_USAGE;
       }
-    } else if ((v = opt_value(argc, argv, &i, "--motor"))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--motor", NULL))) {
       motor_path = v;
-    } else if ((v = opt_value(argc, argv, &i, "--speeds"))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--speeds", NULL))) {
       size_t n;
       if (!gd_args_reals(v, 0.2, 3.0, GD_ARGS_OPEN_LO | GD_ARGS_OPEN_HI, s.speeds, GD_ANALYZE_MAX_SPEEDS,
                          &n)) {
@@ -122,7 +114,7 @@ int gd_cmd_analyze(int argc, char** argv) {
       }
       s.n_speeds = (int)n;
       if (!s.n_speeds) goto missing;
-    } else if ((v = opt_value(argc, argv, &i, "--strides"))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--strides", NULL))) {
       long n;
       if (!gd_args_whole(v, 2, 1000, &n)) {
         free(inputs);

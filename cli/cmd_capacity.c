@@ -91,20 +91,6 @@ typedef struct opts {
   const char* unknown; /* first argument that is neither ours nor shared */
 } opts;
 
-/* value of option at argv[*i] ("--x V" or "--x=V"); NULL when it is not name */
-static const char* take(int argc, char** argv, int* i, const char* name, int* missing) {
-  size_t len = strlen(name);
-  if (strncmp(argv[*i], name, len)) return NULL;
-  if (argv[*i][len] == '=') return argv[*i] + len + 1;
-  if (argv[*i][len] != '\0') return NULL;
-  if (*i + 1 >= argc) {
-    *missing = 1;
-    return NULL;
-  }
-  (*i)++;
-  return argv[*i];
-}
-
 /* take this command's options out of argv (subject mass/height/sex are read
  * but left for the model options, which share them) */
 static int parse_opts(int* argc, char** argv, opts* o) {
@@ -118,7 +104,7 @@ static int parse_opts(int* argc, char** argv, opts* o) {
       o->help = 1;
       continue;
     }
-#define OPT(name) ((v = take(*argc, argv, &i, name, &missing)) != NULL)
+#define OPT(name) ((v = gd_args_value(*argc, argv, &i, name, &missing)) != NULL)
     if (OPT("--joint")) o->joint = v;
     else if (OPT("--direction")) o->direction = v;
     else if (OPT("--angle-deg")) o->angle = v;
