@@ -34,15 +34,15 @@
 
 
 const gdAnalyzeSettings gd_analyze_default_settings = {
-  {6.0, 2, 0.05},
-  {GD_MVT_MALE, GD_MVT_AGE_18_25, 75.0, 1.75},
-  3,
-  {0.8, 1.2, 1.6},
-  12,
-  NULL,
-  GD_WINDOW_SWING,
-  NULL,
-  NULL,
+    .trial = {.cutoff_hz = 6.0, .order = 2, .uniform_tol = 0.05},
+    .subject = {.sex = GD_MVT_MALE, .age = GD_MVT_AGE_18_25, .mass = 75.0, .height = 1.75},
+    .n_speeds = 3,
+    .speeds = {0.8, 1.2, 1.6}, /* m/s */
+    .n_strides = 12,
+    .motor = NULL,
+    .window = GD_WINDOW_SWING,
+    .progress = NULL,
+    .progress_user = NULL,
 };
 
 #define NCYCLE 101

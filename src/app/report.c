@@ -22,7 +22,7 @@
 #include "core/internal.h"
 #include "io/io_internal.h"
 
-const gdReportOptions gd_report_default_options = {NULL, "png", 200};
+const gdReportOptions gd_report_default_options = {.title = NULL, .figure_ext = "png", .max_table_rows = 200};
 
 /* ------------------------------------------------------------ text tables */
 

@@ -10,9 +10,9 @@
 #include "gaitdyn/core/mvt.h"
 
 const gdMvtSettings gd_mvt_default_settings = {
-    1,                   /* clamp_cosine */
-    GD_MVT_ECC_MIRRORED, /* eccentric */
-    1,                   /* include_passive */
+    .clamp_cosine = 1,
+    .eccentric = GD_MVT_ECC_MIRRORED,
+    .include_passive = 1,
 };
 
 /* ---------------------------------------------------------------- table -- */

@@ -17,61 +17,21 @@
 
 #define GRAVITY 9.81
 
-const gdSynthSettings gd_synth_default_settings = {
-    .speed = 1.2,
-    .cadence = 0.0,
-    .stride_length = 0.0,
-    .thigh_length = 0.43,
-    .shank_length = 0.43,
-    .rate_hz = 100.0,
-    .n_strides = 10,
-    .duration = 0.0,
-    .first_hs = 0.2,
-    .stance_fraction = 0.6,
-    .midstance_fraction = 0.5,
-    .knee_min = 5.0 * GD_DEG,
-    .knee_midstance = 15.0 * GD_DEG,
-    .swing_knee_peak = 60.0 * GD_DEG,
-    .hip_sway = 0.01,
-    .sensor_pos_thigh = 0.5,
-    .sensor_pos_shank = 0.5,
-    .mount_thigh = {0.0, 0.0, 0.0},
-    .mount_shank = {0.0, 0.0, 0.0},
-    .out_of_plane = 0.0,
-    .foot_radius = 0.0,
-    .ankle_height = 0.08,
-    .noise = {0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-    .human_foot = 0,
-    .knee_loading_peak = 18.0 * GD_DEG,
-};
+/* what both walkers share; each adds its foot and its midstance */
+#define SYNTH_COMMON                                                                        \
+  .speed = 1.2, .cadence = 0.0, .stride_length = 0.0, .thigh_length = 0.43,                 \
+  .shank_length = 0.43, .rate_hz = 100.0, .n_strides = 10, .duration = 0.0, .first_hs = 0.2, \
+  .stance_fraction = 0.6, .knee_min = 5.0 * GD_DEG, .knee_midstance = 15.0 * GD_DEG,         \
+  .swing_knee_peak = 60.0 * GD_DEG, .hip_sway = 0.01, .sensor_pos_thigh = 0.5,               \
+  .sensor_pos_shank = 0.5, .mount_thigh = {0.0, 0.0, 0.0}, .mount_shank = {0.0, 0.0, 0.0},   \
+  .out_of_plane = 0.0, .foot_radius = 0.0, .ankle_height = 0.08,                             \
+  .noise = {0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, .knee_loading_peak = 18.0 * GD_DEG
 
-const gdSynthSettings gd_synth_human_settings = {
-    .speed = 1.2,
-    .cadence = 0.0,
-    .stride_length = 0.0,
-    .thigh_length = 0.43,
-    .shank_length = 0.43,
-    .rate_hz = 100.0,
-    .n_strides = 10,
-    .duration = 0.0,
-    .first_hs = 0.2,
-    .stance_fraction = 0.6,
-    .midstance_fraction = 0.43,
-    .knee_min = 5.0 * GD_DEG,
-    .knee_midstance = 15.0 * GD_DEG,
-    .swing_knee_peak = 60.0 * GD_DEG,
-    .hip_sway = 0.01,
-    .sensor_pos_thigh = 0.5,
-    .sensor_pos_shank = 0.5,
-    .mount_thigh = {0.0, 0.0, 0.0},
-    .mount_shank = {0.0, 0.0, 0.0},
-    .out_of_plane = 0.0,
-    .foot_radius = 0.0,
-    .ankle_height = 0.08,
-    .noise = {0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-    .human_foot = 1,
-    .knee_loading_peak = 18.0 * GD_DEG,
-};
+/* the rocker-foot walker */
+const gdSynthSettings gd_synth_default_settings = {SYNTH_COMMON, .midstance_fraction = 0.5, .human_foot = 0};
+
+/* the human-like foot (roll-over), its midstance earlier */
+const gdSynthSettings gd_synth_human_settings = {SYNTH_COMMON, .midstance_fraction = 0.43, .human_foot = 1};
 
 /* human foot: roll-over timing (fractions of the stride) and shape (Perry
  * 2010; Winter 2009): foot flat, heel rise, pitch at HS / TO, heel and

@@ -14,8 +14,22 @@
 
 #include "io_internal.h"
 
-const gdCsvOptions gd_csv_default_options = {0, '#', 1, GD_CSV_EMPTY_ERROR, 0, NULL, NULL};
-const gdWriteOptions gd_write_default_options = {0, ',', 1, NULL, -1};
+const gdCsvOptions gd_csv_default_options = {
+    .delim = 0, /* detect */
+    .comment = '#',
+    .header_rows = 1,
+    .empty = GD_CSV_EMPTY_ERROR,
+    .allow_nonfinite = 0,
+    .progress = NULL,
+    .progress_user = NULL,
+};
+const gdWriteOptions gd_write_default_options = {
+    .precision = 0, /* 17 */
+    .delim = ',',
+    .write_meta = 1,
+    .name = NULL,
+    .in_degrees = -1, /* from the table */
+};
 
 /* libcsv parser state "row not begun" (csv_parser.pstate) */
 #define PSTATE_ROW_NOT_BEGUN 0

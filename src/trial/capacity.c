@@ -13,11 +13,12 @@
 #include "core/internal.h"
 
 const gdCapacitySettings gd_capacity_default_settings = {
-    {1, GD_MVT_ECC_MIRRORED, 1}, /* mvt: gd_mvt_default_settings */
-    3,                           /* n_thresholds */
-    {25.0, 50.0, 75.0},          /* thresholds, % */
-    101,                         /* n_points */
-    1.0,                         /* min_capacity, N·m */
+    /* gd_mvt_default_settings */
+    .mvt = {.clamp_cosine = 1, .eccentric = GD_MVT_ECC_MIRRORED, .include_passive = 1},
+    .n_thresholds = 3,
+    .thresholds = {25.0, 50.0, 75.0}, /* % */
+    .n_points = 101,
+    .min_capacity = 1.0,              /* N·m */
 };
 
 /* ------------------------------------------------------------ utilities -- */

@@ -11,7 +11,18 @@
 #include "gaitdyn/trial/markers.h"
 #include "core/internal.h"
 
-const gdMarkerSettings gd_markers_default_settings = {GD_MARKERS_RIGHT, NULL, NULL, NULL, -1, 0, -1, 0, 0.2, 0.0};
+const gdMarkerSettings gd_markers_default_settings = {
+    .side = GD_MARKERS_RIGHT,
+    .hip = NULL,
+    .knee = NULL,
+    .ankle = NULL,
+    .up_axis = -1,
+    .up_sign = 0,
+    .forward_axis = -1,
+    .forward_sign = 0,
+    .max_gap = 0.2,     /* s */
+    .length_to_m = 0.0, /* guess */
+};
 
 /* ------------------------------------------------------------------------ */
 /* column lookup */

@@ -13,9 +13,9 @@
 #include "core/internal.h"
 
 const gdTrialSettings gd_trial_default_settings = {
-    6.0,  /* cutoff_hz, Hz */
-    2,    /* order per pass */
-    0.05, /* uniform_tol */
+    .cutoff_hz = 6.0, /* Hz */
+    .order = 2,       /* per pass */
+    .uniform_tol = 0.05,
 };
 
 #define NARRAYS 13
