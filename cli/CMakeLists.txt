@@ -15,6 +15,7 @@ add_executable(gaitdyn
   model_args.c
   cmd_swing.c
   cmd_control.c
+  cmd_tune.c
   cmd_inverse.c
   cmd_model.c
   progress.c

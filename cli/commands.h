@@ -14,3 +14,4 @@ GD_CMD(capacity, "maximum voluntary joint torque (Anderson 2007) and percent of 
 GD_CMD(actuator, "powered-knee/hip torque, power and energy demand per stride and speed; motor check")
 GD_CMD(swing, "closed-loop swing simulation with a knee controller: toe clearance, heel-strike angles, torque, power")
 GD_CMD(control, "run a knee controller over recorded sensor data at its own rate (commands CSV)")
+GD_CMD(tune, "prosthetic knee valve opening(s) that follow the sound leg's recorded knee; damper identification")
