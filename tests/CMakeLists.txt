@@ -133,3 +133,7 @@ add_test(NAME layers_symbols COMMAND bash ${GD_LAYERS_SH} symbols ${CMAKE_CURREN
 add_test(NAME layers_core_libm COMMAND bash ${GD_LAYERS_SH} core $<TARGET_FILE:gaitdyn_core>
   "$<TARGET_PROPERTY:gaitdyn_core,INTERFACE_LINK_LIBRARIES>")
 set_tests_properties(layers_includes layers_symbols layers_core_libm PROPERTIES LABELS "unit;layers")
+
+# every docs/<page>.md (and section) cited in the tree exists; nothing cites files outside it
+add_test(NAME docs_links COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_links.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_links PROPERTIES LABELS "docs")
