@@ -8,13 +8,16 @@
  *     analytic accelerations;
  *   - GRF columns: moment about the origin -> COP, 2-D and 3-D, bad input;
  *   - GTK subject 7 (real treadmill walking, leg2d reference moments);
- *   - OpenSim subject01 walk1 (gait2354 inverse dynamics reference). */
+ *   - OpenSim subject01 walk1 (gait2354 inverse dynamics reference);
+ *   - c3d.org gait-pig.c3d (two force plates, Plug-in Gait's own moments). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "gaitdyn/core/filter.h"
+#include "gaitdyn/io/c3d.h"
+#include "gaitdyn/io/c3d_grf.h"
 #include "gaitdyn/io/grf_read.h"
 #include "gaitdyn/io/grf_table.h"
 #include "gaitdyn/io/io.h"
@@ -488,6 +491,59 @@ out:
   gd_table_free(id);
 }
 
+/* ------------------------------------------------------------ gait-pig.c3d */
+
+/* c3d.org gait-pig.c3d: two plates, Plug-in Gait joint centres (FEP hip,
+ * FEO knee, TIO ankle) and toe markers but no heel (the foot line runs
+ * ankle -> toe), and PiG's own moments (A22:<S><J>Moment, x = sagittal,
+ * N·mm/kg, internal; PiG signs: hip and knee extension +, ankle
+ * plantarflexion +). Body mass not in the file: 70 kg (only the per-kg
+ * moments are compared, which depend on it through the segment masses). */
+static void test_gait_pig(void) {
+  const char* path = gd_test_path("c3d-org-samples/sample_03/gait-pig.c3d");
+  gdC3d* c = NULL;
+  gdTable* t = NULL;
+  gdC3dGrf g;
+  memset(&g, 0, sizeof g);
+  char err[512] = "";
+  GD_CHECK_MSG(gd_c3d_open(&c, path, err, sizeof err) == GD_OK, "%s", err);
+  if (!c) return;
+  GD_CHECK_MSG(gd_c3d_points_table(c, 0, &t, err, sizeof err) == GD_OK, "%s", err);
+  GD_CHECK_MSG(gd_c3d_grf(c, NULL, &g, err, sizeof err) == GD_OK, "%s", err);
+  if (!t || !g.foot[0].n) goto out;
+  static const char* const PJ[3] = {"Ankle", "Knee", "Hip"};
+  static const double sign[3] = {1, -1, -1};
+  for (int side = 0; side < 2; side++) {
+    gdKineticsSettings s = gd_kinetics_default_settings;
+    s.markers.side = side ? GD_MARKERS_LEFT : GD_MARKERS_RIGHT;
+    s.body_mass = 70.0;
+    gdKinetics k;
+    GD_CHECK_MSG(gd_kinetics_compute(&k, t, &g.foot[side], &s, err, sizeof err) == GD_OK, "%s", err);
+    if (!k.n) continue;
+    for (int j = 0; j < 3; j++) {
+      char nm[64];
+      snprintf(nm, sizeof nm, "A22:%c%sMoment_x", side ? 'L' : 'R', PJ[j]);
+      const double* pig = gd_table_column(t, nm);
+      GD_CHECK(pig != NULL);
+      if (!pig) continue;
+      double* ref = malloc(k.n * sizeof(double));
+      for (size_t i = 0; i < k.n; i++) ref[i] = sign[j] * pig[i] / 1000.0;
+      cmp st = compare(k.moment_Nm_per_kg[j], ref, k.first, k.last + 1, k.contact, 1);
+      cmp all = compare(k.moment_Nm_per_kg[j], ref, k.first, k.last + 1, NULL, 0);
+      printf("gait-pig %c %-5s vs Plug-in Gait: stance r %.3f RMS %.3f N·m/kg (%.1f %% of range, %zu frames); "
+             "whole r %.3f RMS %.3f N·m/kg\n",
+             side ? 'L' : 'R', JOINT[j], st.r, st.rms, 100 * st.rms / st.range, st.n, all.r, all.rms);
+      GD_CHECK_MSG(st.r >= 0.95, "%s stance r %.3f", nm, st.r);
+      free(ref);
+    }
+    gd_kinetics_free(&k);
+  }
+out:
+  gd_c3d_grf_free(&g);
+  gd_table_free(t);
+  gd_c3d_close(c);
+}
+
 int main(void) {
   test_static();
   test_walk();
@@ -498,5 +554,6 @@ int main(void) {
   }
   test_gtk();
   test_opensim();
+  test_gait_pig();
   return gd_test_result();
 }

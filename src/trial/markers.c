@@ -641,7 +641,14 @@ gdStatus gd_markers_points(const gdTable* t, const gdMarkerSettings* s, const ch
     for (int k = 0; k < 2; k++) {
       mk m;
       char* used = out->name[GD_POINT_HEEL + k];
-      if (!foot_point(t, given[k], pats[k], side, s->length_to_m, &m, used, sizeof out->name[0])) {
+      const int found = foot_point(t, given[k], pats[k], side, s->length_to_m, &m, used, sizeof out->name[0]);
+      if (!found && k == 0 && !given[k]) {
+        /* no heel marker: the foot line starts at the ankle (Winter's own foot, ankle -> toe) */
+        memcpy(xyz + 3 * n * (size_t)GD_POINT_HEEL, xyz + 3 * n * (size_t)GD_POINT_ANKLE, 3 * n * sizeof(double));
+        snprintf(used, sizeof out->name[0], "%.40s (no heel marker)", info.ankle_name);
+        continue;
+      }
+      if (!found) {
         char tried[400] = "";
         if (given[k]) snprintf(tried, sizeof tried, "%s", given[k]);
         else list_tried(tried, sizeof tried, pats[k], side);

@@ -119,8 +119,11 @@ typedef struct gdMarkerPoints {
  * gd_markers_angles), heel and toe (heel, toe: marker names, NULL = the
  * defaults RHEE, R.Heel, RHEEL, RCAL / RTOE, R.Toe.Tip, RMT5, RFMH, RMT2,
  * RTOE2 with the side's letter) projected on (forward, up). The origin stays
- * the lab's. Errors as gd_markers_angles (GD_ERR_NODATA names a missing heel
- * or toe). On success out owns its arrays (gd_markers_points_free). */
+ * the lab's. Without a heel marker (and none named) the ankle stands in for
+ * the heel: the foot line runs ankle -> toe, Winter's own foot definition
+ * (name "<ankle> (no heel marker)"). Errors as gd_markers_angles
+ * (GD_ERR_NODATA names a missing toe, or a named heel that is missing). On
+ * success out owns its arrays (gd_markers_points_free). */
 GD_API gdStatus gd_markers_points(const gdTable* t, const gdMarkerSettings* s, const char* heel, const char* toe,
                                   gdMarkerPoints* out, char* err, size_t err_sz);
 
