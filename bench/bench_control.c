@@ -25,6 +25,7 @@
 #ifndef GD_USE_SINGLE
 #include "gaitdyn/core/dynamics.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/trial/swing.h"
 #endif
 

@@ -14,6 +14,7 @@
 #include "gaitdyn/trial/capacity.h"
 #include "gaitdyn/core/dynamics.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/core/mvt.h"
 
 #define N 4096

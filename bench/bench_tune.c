@@ -18,6 +18,7 @@
 #include "gaitdyn/trial/swing.h"
 #include "gaitdyn/trial/trial.h"
 #include "gaitdyn/trial/tune.h"
+#include "gaitdyn/core/preset.h"
 
 #define NMAX 2000
 

@@ -10,6 +10,7 @@
 #include "args.h"
 #include "cli.h"
 #include "gaitdyn/core/anthro.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/io/model_json.h"
 
 const char gd_cli_model_help[] =

@@ -17,6 +17,7 @@
 #include "gaitdyn/core/filter.h"
 #include "gaitdyn/io/io.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/gyro/synth.h"
 #include "gaitdyn/trial/trial.h"
 #include "test.h"

@@ -14,6 +14,7 @@
 #include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/io/io.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/io/model_json.h"
 #include "gaitdyn/app/report.h"
 #include "gaitdyn/gyro/synth.h"

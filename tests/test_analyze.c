@@ -7,6 +7,7 @@
 
 #include "gaitdyn/app/analyze.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/gyro/synth.h"
 #include "test.h"
 

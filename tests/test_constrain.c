@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "gaitdyn/core/anthro.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/trial/constrain.h"
 #include "gaitdyn/core/dynamics.h"
 #include "gaitdyn/io/io.h"

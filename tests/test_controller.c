@@ -9,6 +9,7 @@
 #include "gaitdyn/core/control.h"
 #include "gaitdyn/core/kinematics.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "core/control_internal.h"
 #include "test.h"
 

@@ -3,6 +3,7 @@
  * paper's eq. 1.6 with the eq. 3.6 constants on an analytic trajectory, the
  * damper split of the knee torque, and the batch path against the per-sample
  * path. */
+#include "gaitdyn/core/preset.h"
 #include "dyn_models.h"
 #include "test.h"
 

@@ -8,6 +8,7 @@
 
 #include "gaitdyn/core/kinematics.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "test.h"
 
 #define PI 3.14159265358979323846

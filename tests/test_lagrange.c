@@ -3,6 +3,7 @@
  * Lagrangian built independently from centre-of-mass positions, D symmetric
  * positive definite over the whole domain, hip-acceleration pseudo-forces,
  * energy. */
+#include "gaitdyn/core/preset.h"
 #include "dyn_models.h"
 #include "test.h"
 

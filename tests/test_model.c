@@ -6,6 +6,7 @@
 
 #include "gaitdyn/core/anthro.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "test.h"
 
 /* a valid hand-made model */

@@ -8,6 +8,7 @@
 
 #include "gaitdyn/core/anthro.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/io/model_json.h"
 #include "core/internal.h"
 #include "test.h"

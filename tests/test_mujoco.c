@@ -2,6 +2,7 @@
 /* Cross-check of the dynamics against an independent engine: MuJoCo 2.2
  * (mj_inverse, mj_forward, mj_energyPos/Vel) on the same two-link leg at many
  * random states and models (mapping in tests/dyn_mujoco.h). */
+#include "gaitdyn/core/preset.h"
 #include "dyn_mujoco.h"
 #include "dyn_models.h"
 #include "test.h"

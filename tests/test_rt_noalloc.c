@@ -14,6 +14,7 @@
 #include "gaitdyn/core/control.h"
 #include "gaitdyn/core/dynamics.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/trial/swing.h"
 #include "core/internal.h"
 #include "test.h"

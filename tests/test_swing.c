@@ -10,6 +10,7 @@
 
 #include "gaitdyn/core/kinematics.h"
 #include "gaitdyn/trial/swing.h"
+#include "gaitdyn/core/preset.h"
 #include "test.h"
 
 #define DEG 0.017453292519943295

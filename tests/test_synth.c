@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/trial/trial.h"
 
 #include "core/internal.h"

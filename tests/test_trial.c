@@ -15,6 +15,7 @@
 #include "gaitdyn/io/io.h"
 #include "gaitdyn/core/kinematics.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/trial/trial.h"
 #include "core/internal.h"
 #include "test.h"

@@ -16,6 +16,7 @@
 #include "gaitdyn/trial/trial.h"
 #include "gaitdyn/trial/tune.h"
 #include "gaitdyn/io/io.h"
+#include "gaitdyn/core/preset.h"
 #include "test.h"
 
 #define DEG 0.017453292519943295

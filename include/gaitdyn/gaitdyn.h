@@ -13,6 +13,7 @@
 
 #include "gaitdyn/core/types.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/core/preset.h"
 #include "gaitdyn/core/anthro.h"
 #include "gaitdyn/core/kinematics.h"
 #include "gaitdyn/trial/trial.h"

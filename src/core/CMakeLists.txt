@@ -18,6 +18,7 @@ gd_layer(core SOURCES
   mvt.c
   newton_euler.c
   pdtrack.c
+  preset.c
   status.c
   DEPS ${M_LIBRARY})
 # the batch inverse-dynamics kernel alone gets fast-math, for glibc's vector sin/cos
