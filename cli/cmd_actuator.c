@@ -303,7 +303,7 @@ int gd_cmd_actuator(int argc, char** argv) {
         s = gd_atomic_commit(af, err, sizeof err);
       }
     }
-    gd_actuator_json_free(text);
+    gd_free(text);
     if (s != GD_OK) {
       fprintf(stderr, CMD ": %s\n", err[0] ? err : gd_status_str(s));
       rc = GD_EXIT_FAIL;

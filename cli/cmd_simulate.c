@@ -315,14 +315,14 @@ int gd_cmd_simulate(int argc, char** argv) {
   if (st != GD_OK) {
     fprintf(stderr, CMD ": simulation failed at t = %.6g s: %s%s\n", d.time, gd_status_str(st),
             st == GD_ERR_DOMAIN ? " (the integrator could not meet --tol; try a larger one)" : "");
-    gd_simulate_free(traj);
+    gd_free(traj);
     return GD_EXIT_FAIL;
   }
 
   /* the trajectory table, with what produced it */
   gdTable* t = NULL;
   st = to_table(traj, n, &t);
-  gd_simulate_free(traj);
+  gd_free(traj);
   char buf[256], err[1024] = "";
   gd_cli_model_describe(buf, sizeof buf, &m);
   static const char* const laws[] = {"none", "viscous", "orifice"};

@@ -28,6 +28,6 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   GD_FUZZ_REQUIRE(n.thigh.mass == m.thigh.mass && n.shank.length == m.shank.length);
   GD_FUZZ_REQUIRE(n.d11 == m.d11 && n.d22 == m.d22 && n.h == m.h && n.g1 == m.g1 && n.g2 == m.g2);
   GD_FUZZ_REQUIRE(n.damper.law == m.damper.law && n.knee_min == m.knee_min && n.knee_max == m.knee_max);
-  gd_model_json_free(text);
+  gd_free(text);
   return 0;
 }

@@ -333,7 +333,7 @@ static void test_demand_json(void) {
     GD_CHECK_NEAR(cJSON_GetArrayItem(cJSON_GetObjectItem(op, "speed_rad_s"), 5)->valuedouble, r->op_speed[5], 1e-12);
     cJSON_Delete(root);
   }
-  gd_actuator_json_free(text);
+  gd_free(text);
   /* allocation failures inside cJSON: reported as GD_ERR_NOMEM, nothing leaks */
   const char* good = "{\"continuous_torque_Nm\": 0.3, \"peak_torque_Nm\": 1.2, \"no_load_speed_rpm\": 6000, "
                      "\"gear_ratio\": 80, \"efficiency\": 0.85}";
@@ -352,7 +352,7 @@ static void test_demand_json(void) {
     GD_CHECK(s1 == GD_OK || s1 == GD_ERR_NOMEM);
     GD_CHECK(s2 == GD_OK || s2 == GD_ERR_NOMEM);
     nomem += s1 == GD_ERR_NOMEM;
-    gd_actuator_json_free(text);
+    gd_free(text);
     GD_CHECK_EQ_INT(gdi_alloc_outstanding(), 0);
   }
   GD_CHECK(nomem > 0);

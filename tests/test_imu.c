@@ -66,7 +66,7 @@ static void test_resample(void) {
     e = fmax(e, fabs(y[2 * k] - (3 * tk + 1)) + fabs(y[2 * k + 1] + tk));
   }
   GD_CHECK_NEAR(e, 0, 1e-9);
-  gd_imu_free(y);
+  gd_free(y);
   /* rate estimate: median interval */
   GD_CHECK_NEAR(gd_imu_rate_from_time(t, N), 100.0, 5.0);
   /* non-monotonic time */

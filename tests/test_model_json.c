@@ -203,7 +203,7 @@ static void test_round_trip(void) {
   char* s = NULL;
   GD_CHECK(gd_model_to_json(&m, &s, err, sizeof err) == GD_OK);
   GD_CHECK(s && strstr(s, "\"deleva1996+measured\"") && strstr(s, "\"derived\""));
-  gd_model_json_free(s);
+  gd_free(s);
   /* missing file and unwritable path */
   GD_CHECK(gd_model_load_json(&r, tmp_path("no_such_model.json"), err, sizeof err) == GD_ERR_IO);
   GD_CHECK(strstr(err, "no_such_model.json") != NULL);

@@ -69,7 +69,7 @@ static void test_against_rk4(void) {
       GD_CHECK_NEAR(d.time, 2.0, 1e-12);
       GD_CHECK_NEAR(d.q[0], out[n - 1].q[0], 0);
     }
-    gd_simulate_free(out);
+    gd_free(out);
   }
 }
 
@@ -92,7 +92,7 @@ static void test_energy(void) {
     worst = fmax(worst, fabs(out[k].energy[0] + out[k].energy[1] - E0) / E0);
   printf("GSL rk8pd 10 s undamped: energy drift %.3g relative\n", worst);
   GD_CHECK(worst < 1e-8);
-  gd_simulate_free(out);
+  gd_free(out);
 }
 
 /* a state-feedback knee torque holds the knee where it is told */
@@ -209,8 +209,8 @@ static void test_stop_and_errors(void) {
   GD_CHECK(p == NULL);
   gdi_alloc_fail_at(0);
   GD_CHECK_EQ_INT(gd_simulate_alloc(&m, &d, &gd_simulate_default_settings, &p, &n), GD_OK);
-  gd_simulate_free(p);
-  gd_simulate_free(NULL);
+  gd_free(p);
+  gd_free(NULL);
   GD_CHECK_EQ_INT(gdi_alloc_outstanding(), 0);
 }
 

@@ -411,7 +411,7 @@ static gdStatus build_csv(gdGaitRecording* rec, gdTable* t, const char* path, co
 static gdStatus read_finish(gdStatus st, gdGaitRecording* rec, const char* path, gdTable* t, gyroCol* gc,
                             double* x, double* u, char* err, size_t err_sz) {
   if (st == GD_ERR_NOMEM) gdi_errf(err, err_sz, st, "%s: out of memory", path);
-  gd_imu_free(u);
+  gdi_free(u);
   gdi_free(x);
   gdi_free(gc);
   gd_table_free(t);

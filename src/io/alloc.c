@@ -73,6 +73,8 @@ void gdi_free(void* ptr) {
   free(ptr);
 }
 
+void gd_free(void* p) { gdi_free(p); }
+
 void gdi_alloc_fail_at(long n) { fail_at = n; n_alloc = 0; }
 
 void gdi_alloc_reset_counters(void) { n_alloc = 0; n_live = 0; fail_at = 0; }

@@ -79,6 +79,16 @@ typedef struct gdWarningStat {
   long last_index;  /* sample/step index of the last occurrence, -1 if none */
 } gdWarningStat;
 
+/* Free a buffer the library returned: strings (gd_model_to_json,
+ * gd_actuator_json) and sample or signal arrays (gd_simulate_alloc,
+ * gd_imu_resample). NULL is accepted. Structures that own arrays have their
+ * own *_free (gd_table_free, gd_trial_free, ...), which free what they own.
+ * The older per-buffer names (gd_model_json_free, gd_actuator_json_free,
+ * gd_simulate_free, gd_imu_free) remain as thin wrappers of it. Provided by
+ * libgaitdyn (the io layer, where allocation lives), not by gaitdyn::core,
+ * which returns no buffers. */
+GD_API void gd_free(void* p);
+
 /* Progress report of long work: fraction done in [0, 1] (non-decreasing, 1 at
  * the end) and the stage being worked on. Called from the library's thread;
  * it must not call back into the call that reports. */

@@ -70,7 +70,7 @@ typedef struct gdImuAxis {
 
 /* Resample (t[i], x[i·m + k]) onto a uniform grid at rate_hz starting at t[0]
  * by linear interpolation: writes *n_out samples into y (allocated by the
- * library through gdi_malloc, free with gd_imu_free). t must be strictly
+ * library through gdi_malloc, free with gd_free). t must be strictly
  * increasing (GD_ERR_DOMAIN otherwise, *bad_index = first offending index).
  * m = number of interleaved channels. GD_ERR_NONFINITE for non-finite time
  * stamps; GD_ERR_NOMEM also when the grid has more samples than memory can
@@ -81,7 +81,7 @@ GD_API gdStatus gd_imu_resample(double** y, size_t* n_out, const double* t, cons
 /* Estimate of the sample rate from timestamps: 1 / median interval. */
 GD_API double gd_imu_rate_from_time(const double* t, size_t n);
 
-/* Free memory returned by gd_imu_resample (NULL accepted). */
+/* Same as gd_free (kept for existing callers). */
 GD_API void gd_imu_free(void* p);
 
 /* Principal direction of the band-limited rate xyz[3n] (rad/s, rate_hz):

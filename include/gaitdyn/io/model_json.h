@@ -54,8 +54,9 @@ GD_API gdStatus gd_model_parse_json(gdModel* m, const char* text, size_t len, co
 GD_API gdStatus gd_model_save_json(const gdModel* m, const char* path, char* err, size_t err_sz);
 
 /* The same JSON into a newly allocated NUL-terminated string (*res, free
- * with gd_model_json_free()). */
+ * with gd_free()). */
 GD_API gdStatus gd_model_to_json(const gdModel* m, char** res, char* err, size_t err_sz);
+/* Same as gd_free (kept for existing callers). */
 GD_API void gd_model_json_free(char* s);
 
 #ifdef __cplusplus

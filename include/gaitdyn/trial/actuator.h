@@ -193,9 +193,10 @@ GD_API gdStatus gd_actuator_window_parse(const char* text, gdActuatorWindow* out
  *                "cycle": {gait_cycle_pct, torque_mean_Nm, torque_sd_Nm,
  *                          speed_mean_rad_s}}]}
  * Non-finite numbers are written as null. *text receives a NUL-terminated
- * string to free with gd_actuator_json_free(). GD_ERR_ARG, GD_ERR_NOMEM. */
+ * string to free with gd_free(). GD_ERR_ARG, GD_ERR_NOMEM. */
 GD_API gdStatus gd_actuator_json(char** text, const char* joint, const gdActuatorResult* const* res,
                                  size_t n, const gdMotor* motor, char* err, size_t err_sz);
+/* Same as gd_free (kept for existing callers). */
 GD_API void gd_actuator_json_free(char* text);
 
 #ifdef __cplusplus

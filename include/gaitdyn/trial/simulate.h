@@ -99,11 +99,11 @@ GD_API gdStatus gd_simulate_run(const gdModel* m, gdData* d, const gdSimSettings
 
 /* As gd_simulate_run into a buffer allocated here (gdi_malloc); *out is
  * set to it (NULL on GD_ERR_NOMEM or GD_ERR_ARG) and must be released with
- * gd_simulate_free, also on other errors. */
+ * gd_free, also on other errors. */
 GD_API gdStatus gd_simulate_alloc(const gdModel* m, gdData* d, const gdSimSettings* s,
                                   gdSimSample** out, size_t* n);
 
-/* Release a buffer from gd_simulate_alloc (NULL accepted). */
+/* Same as gd_free (kept for existing callers). */
 GD_API void gd_simulate_free(gdSimSample* samples);
 
 #ifdef __cplusplus

@@ -473,7 +473,7 @@ gdStatus gd_model_save_json(const gdModel* m, const char* path, char* err, size_
   size_t plen = strlen(path);
   char* tmp = gdi_malloc(plen + 8);
   if (!tmp) {
-    gd_model_json_free(text);
+    gdi_free(text);
     return gdi_errf(err, err_sz, GD_ERR_NOMEM, "%s: out of memory", path);
   }
   snprintf(tmp, plen + 8, "%s.tmp", path);
@@ -491,6 +491,6 @@ gdStatus gd_model_save_json(const gdModel* m, const char* path, char* err, size_
     if (st != GD_OK) remove(tmp);
   }
   gdi_free(tmp);
-  gd_model_json_free(text);
+  gdi_free(text);
   return st;
 }
