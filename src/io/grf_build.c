@@ -14,7 +14,6 @@
  * The wrench (F at the COP plus the free moment) has the same moment about
  * every point as the wrenches read; a single wrench without torque keeps its
  * point exactly. */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -224,42 +223,5 @@ gdStatus gdi_grf_build(const gdTable* t, size_t time_col, const gdiWrench* w, si
   g.up_axis = up;
   snprintf(g.source, sizeof g.source, "%s", source ? source : "");
   *out = g;
-  return GD_OK;
-}
-
-gdStatus gdi_read_whole(const char* path, size_t max, char** data, size_t* size, char* err,
-                        size_t err_sz) {
-  *data = NULL;
-  *size = 0;
-  FILE* f = fopen(path, "rb");
-  if (!f) return gdi_errf(err, err_sz, GD_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
-  size_t cap = 4096, n = 0;
-  char* buf = gdi_malloc(cap + 1);
-  gdStatus s = buf ? GD_OK : GD_ERR_NOMEM;
-  while (s == GD_OK) {
-    n += fread(buf + n, 1, cap - n, f);
-    if (n < cap) break;
-    if (cap >= max) {
-      s = gdi_errf(err, err_sz, GD_ERR_FORMAT, "%s: larger than %zu bytes", path, max);
-      break;
-    }
-    size_t nc = cap * 2 > max ? max : cap * 2;
-    char* nb = gdi_realloc(buf, nc + 1);
-    if (!nb) s = GD_ERR_NOMEM;
-    else {
-      buf = nb;
-      cap = nc;
-    }
-  }
-  if (s == GD_OK && ferror(f)) s = gdi_errf(err, err_sz, GD_ERR_IO, "%s: read error", path);
-  if (s == GD_ERR_NOMEM) gdi_errf(err, err_sz, s, "%s: out of memory reading the file", path);
-  fclose(f);
-  if (s != GD_OK) {
-    gdi_free(buf);
-    return s;
-  }
-  buf[n] = '\0';
-  *data = buf;
-  *size = n;
   return GD_OK;
 }

@@ -45,9 +45,4 @@ gdStatus gdi_grf_options(const gdGrfOptions* in, gdGrfOptions* o, char* err, siz
 /* empty both feet (n 0, side -1) */
 void gdi_grf_feet_clear(gdGrf feet[2]);
 
-/* whole file into a new NUL-terminated buffer of at most max bytes:
- * GD_ERR_IO "path: cannot open: reason", GD_ERR_FORMAT when larger */
-gdStatus gdi_read_whole(const char* path, size_t max, char** data, size_t* size, char* err,
-                        size_t err_sz);
-
 #endif

@@ -287,7 +287,7 @@ gdStatus gd_extloads_read(const char* path, gdExternalLoads* out, char* err, siz
   memset(out, 0, sizeof *out);
   char* data;
   size_t size;
-  GD_TRY(gdi_read_whole(path, GD_XML_MAX, &data, &size, err, err_sz));
+  GD_TRY(gdi_read_file(path, GD_XML_MAX, NULL, &data, &size, err, err_sz));
   gdStatus s = gd_extloads_parse(data, size, path, out, err, err_sz);
   gdi_free(data);
   return s;
