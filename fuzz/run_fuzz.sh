@@ -20,7 +20,7 @@ seeds_for() {
     fuzz_csv) find "$data" -name '*.csv' -o -name '*.txt' ;;
     fuzz_opensim) find "$data" -name '*.mot' -o -name '*.sto' ;;
     fuzz_trc) find "$data" -name '*.trc' ;;
-    fuzz_c3d) find "$data" -name '*.c3d' ;;
+    fuzz_c3d | fuzz_c3d_grf) find "$data" -name '*.c3d' ;;
     *) ;;
   esac
 }
@@ -56,7 +56,7 @@ for t in "$@"; do
   i=0
   for f in $(seeds_for "$t"); do
     i=$((i + 1))
-    if [ "$t" = fuzz_c3d ]; then
+    if [ "$t" = fuzz_c3d ] || [ "$t" = fuzz_c3d_grf ]; then
       cp "$f" "$seeds/seed$i"
     else
       # whole file (the CSV target takes an options byte first) and its first 30 lines
@@ -105,7 +105,7 @@ JSON
   dict=""; [ -f "$here/$t.dict" ] && dict="-dict=$here/$t.dict"
   # C3D: whole sample files are 0.1-1.5 MB (5 exec/s); inputs are cut to FUZZ_C3D_MAX_LEN
   # (default 128 KiB: header and parameter section in full, data truncated) for speed
-  maxlen=65536; [ "$t" = fuzz_c3d ] && maxlen=${FUZZ_C3D_MAX_LEN:-131072}
+  maxlen=65536; case $t in fuzz_c3d | fuzz_c3d_grf) maxlen=${FUZZ_C3D_MAX_LEN:-131072} ;; esac
   echo "== $t: $secs s, $(ls "$seeds" | wc -l) seeds"
   par=""; [ "$jobs" -gt 1 ] && par="-fork=$jobs"
   "$bin/$t" -max_total_time="$secs" -max_len=$maxlen -timeout=10 -rss_limit_mb=2048 $par \

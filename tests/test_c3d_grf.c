@@ -651,7 +651,38 @@ static void test_type2_type4(void) {
   gd_c3d_close(c4);
 }
 
+/* GD_FUZZ_WRITE_SEEDS=DIR: the synthetic files, cut to 40 frames (the data
+ * section then holds fewer frames than declared), as fuzz_c3d_grf inputs */
+static void write_seeds(const char* dir) {
+  static const struct {
+    synth sy;
+    const char* name;
+  } v[] = {{{1, 1, 0, BAD_NONE}, "type1"},          {{1, 2, 0, BAD_NONE}, "type2"},
+           {{1, 3, 0, BAD_NONE}, "type3"},          {{1, 4, 0, BAD_NONE}, "type4"},
+           {{2, 2, 0, BAD_NONE}, "two-plates"},     {{1, 2, 1, BAD_NONE}, "both-feet"},
+           {{1, 2, 0, BAD_CHANNEL}, "channel-9999"}, {{1, 4, 0, BAD_CAL}, "cal-matrix-6x5"},
+           {{1, 2, 0, BAD_CORNERS}, "no-corners"},   {{1, 3, 0, BAD_CHANNELS_SHORT}, "type3-4-channels"}};
+  for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
+    size_t n;
+    unsigned char* b = build(&v[k].sy, &n);
+    int per = v[k].sy.type == 3 ? 8 : 6;
+    size_t cut = 11 * 512 + 40 * (size_t)(6 * 16 + per * v[k].sy.np * APER * 4);
+    char path[512];
+    snprintf(path, sizeof path, "%s/synthetic-%s.c3d", dir, v[k].name);
+    FILE* f = fopen(path, "wb");
+    if (f) {
+      fwrite(b, 1, cut < n ? cut : n, f);
+      fclose(f);
+    }
+    free(b);
+  }
+}
+
 int main(void) {
+  if (getenv("GD_FUZZ_WRITE_SEEDS")) {
+    write_seeds(getenv("GD_FUZZ_WRITE_SEEDS"));
+    return 0;
+  }
   test_types();
   test_two_plates_and_both_feet();
   test_hostile();

@@ -24,6 +24,8 @@ const gdC3dGrfOptions gd_c3d_grf_default_options = {20.0, 0.1, 1};
 #define OFF_PLATE_M 0.05     /* a foot marker this far outside the outline: the foot is partly off */
 #define MIN_CONTACT_S 0.05
 #define GAP_S 0.02
+#define MAX_LOAD 1e6         /* N, N*m: no force plate reads more */
+#define MAX_BYTES 2e9        /* working memory refused beyond this */
 
 static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -343,9 +345,15 @@ static gdStatus load_plate(const gdC3d* c, int i, plate* pl, long ns, const foot
   }
   gdStatus s = gd_c3d_read_plate(c, i, 0, ns, 0.0, pl->F, pl->M, pcop);
   if (s != GD_OK && s != GD_ERR_NOMEM) s = plate_problem(c, i, s, fn, err, err_sz);
+  /* beyond any plate's range (1 MN, 1 MN*m): a wrong scale or garbage, not a load */
   for (long k = 0; s == GD_OK && k < ns; k++) {
-    for (int j = 0; j < 3; j++)
-      if (!isfinite(pl->F[3 * k + j]) || !isfinite(pl->M[3 * k + j])) pl->F[3 * k + j] = pl->M[3 * k + j] = 0;
+    for (int j = 0; j < 3 && s == GD_OK; j++)
+      if (!(fabs(pl->F[3 * k + j]) <= MAX_LOAD) || !(fabs(pl->M[3 * k + j]) <= MAX_LOAD))
+        s = gdi_errf(err, err_sz, GD_ERR_FORMAT,
+                     "%s: force plate %d: analog sample %ld gives force (%g, %g, %g) N, moment (%g, %g, %g) N*m: "
+                     "beyond any force plate's range (ANALOG:SCALE or GEN_SCALE wrong?)",
+                     fn, i + 1, k, pl->F[3 * k], pl->F[3 * k + 1], pl->F[3 * k + 2], pl->M[3 * k], pl->M[3 * k + 1],
+                     pl->M[3 * k + 2]);
     pl->up[k] = dot3(pl->F + 3 * k, pl->n);
   }
   windows w = {0};
@@ -631,6 +639,7 @@ static gdStatus build_foot(gdGrf* g, int side, const plate* pl, int np, const gd
     cross3(rf, r, F);
     double t = 0;
     for (int j = 0; j < 3; j++) t += u[j] * (MQ[j] - rf[j]);
+    if (!isfinite(t + Q0[0] + d[0] + r[0] + Q0[1] + d[1] + r[1] + Q0[2] + d[2] + r[2])) continue;
     for (int j = 0; j < 3; j++) {
       g->force[3 * s + j] = F[j];
       g->cop[3 * s + j] = Q0[j] + d[j] + r[j];
@@ -790,6 +799,9 @@ gdStatus gd_c3d_grf(const gdC3d* c, const gdC3dGrfOptions* opts, gdC3dGrf* out, 
   }
   GD_RETURN_IF(ns <= 0 || in->analog_count <= 0, GD_ERR_NODATA, err, err_sz,
                "%s: %d force plates but no analog samples", fn, in->force_plate_count);
+  GD_RETURN_IF((double)in->force_plate_count * (double)ns * 12 * sizeof(double) > MAX_BYTES, GD_ERR_NOMEM, err,
+               err_sz, "%s: %d force plates x %ld analog samples: more than %.0f GB of working memory", fn,
+               in->force_plate_count, ns, MAX_BYTES / 1e9);
   out->nplates = in->force_plate_count;
   out->body_mass_kg = gd_c3d_body_mass(c);
   out->plate = gdi_calloc((size_t)out->nplates, sizeof *out->plate);
