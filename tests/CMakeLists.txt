@@ -81,6 +81,7 @@ gd_add_test(test_filter)
 gd_add_test(test_plot LIBS gaitdyn_report_static)
 gd_add_test(test_report LIBS gaitdyn_report_static)
 gd_add_test(test_analyze LIBS gaitdyn_report_static)
+gd_add_test(test_analyze_kinetics LIBS gaitdyn_report_static)
 gd_add_test(test_alloc_failure LIBS gaitdyn_report_static)
 
 # the installed package builds a project outside the tree

@@ -2,6 +2,7 @@
 # app: the main job (analyze), its HTML report and figures (PLplot, cJSON)
 gd_layer(app SOURCES
   analyze.c
+  analyze_kinetics.c
   plot.c
   report.c
   DEPS PkgConfig::PLPLOT PkgConfig::CJSON)

@@ -18,6 +18,7 @@
 #include <sys/stat.h>
 
 #include "gaitdyn/app/analyze.h"
+#include "analyze_kinetics.h"
 #include "gaitdyn/io/c3d.h"
 #include "gaitdyn/trial/capacity.h"
 #include "gaitdyn/gyro/events.h"
@@ -43,6 +44,8 @@ const gdAnalyzeSettings gd_analyze_default_settings = {
     .window = GD_WINDOW_SWING,
     .progress = NULL,
     .progress_user = NULL,
+    .grf_path = NULL,  /* the input's own forces */
+    .body_mass_kg = 0, /* the file's, else subject.mass */
 };
 
 #define NCYCLE 101
@@ -56,6 +59,14 @@ static const char* const q_unit[NQ] = {"deg", "deg", "Nm", "Nm", "W", "pct", "pc
 
 /* --------------------------------------------------------- one leg */
 
+/* copy of n doubles, NULL when out of memory */
+static double* dup_array(const double* v, size_t n) {
+  double* r = gdi_malloc((n ? n : 1) * sizeof *r);
+  if (r && n) memcpy(r, v, n * sizeof *r);
+  return r;
+}
+
+
 typedef struct legRes {
   int present;
   gdTrial tr;               /* filtered angles, rates, torques */
@@ -67,10 +78,15 @@ typedef struct legRes {
   double* to;               /* s, toe-offs */
   size_t nhs, nto;
   int events_detected;      /* 1 = from the shank angular velocity, 0 = given */
+  const char* events_source; /* where hs/to came from, in words */
   gdCapacityResult* cap[2]; /* hip, knee */
   gdActuatorResult* act[2]; /* hip, knee */
+  size_t cap_i0;            /* first sample of the trial that cap[]/act[] cover (whole cycle: the clean strides) */
   double cycle_mean[NQ][NCYCLE], cycle_sd[NQ][NCYCLE];
   int n_cycle_strides;
+  gdiKinLeg kin;            /* whole-cycle kinetics, when the input has forces */
+  int whole_cycle;          /* 1: capacity and demand from the three-segment moments over clean strides */
+  double* tau3[2];          /* N·m, hip and knee net internal moments (three-segment) on the trial's clock */
 } legRes;
 
 static void leg_free(legRes* L) {
@@ -84,7 +100,9 @@ static void leg_free(legRes* L) {
   for (int k = 0; k < 2; k++) {
     gd_capacity_free(L->cap[k]);
     gd_actuator_free(L->act[k]);
+    gdi_free(L->tau3[k]);
   }
+  gdi_kin_leg_free(&L->kin);
   memset(L, 0, sizeof *L);
 }
 
@@ -108,26 +126,43 @@ static gdStatus detect_events(legRes* L, int side) {
     if (ev[i].type == GD_EVENT_TO) L->to[L->nto++] = ev[i].time;
   }
   L->events_detected = 1;
+  L->events_source = "detected from the shank angular velocity";
   gdi_free(ev);
   gdi_free(w);
   return st;
 }
 
 /* mean and sample SD of the quantities over the strides HS -> next HS that
- * contain a toe-off */
+ * contain a toe-off (whole cycle: over the run of clean strides) */
 static gdStatus cycle_curves(legRes* L) {
   const gdTrial* tr = &L->tr;
   const double* src[NQ] = {L->hip_angle, tr->knee, tr->tau_hip, L->knee_net, L->knee_power,
                            L->cap[0] ? L->cap[0]->percent : NULL, L->cap[1] ? L->cap[1]->percent : NULL};
+  if (L->whole_cycle) {
+    /* the three-segment moments replace the free leg's torques; its knee power is in the kinetics curves */
+    src[Q_HIP_TAU] = L->tau3[0];
+    src[Q_KNEE_TAU] = L->tau3[1];
+    src[Q_KNEE_POW] = NULL;
+  }
+  size_t ncap = L->cap[0] ? L->cap[0]->n : 0;
   double scale[NQ] = {180.0 / GD_PI, 180.0 / GD_PI, 1, 1, 1, 1, 1};
   double sum[NQ][NCYCLE] = {{0}}, sum2[NQ][NCYCLE] = {{0}}, buf[NCYCLE];
   int ns = 0;
-  for (size_t k = 0; k + 1 < L->nhs; k++) {
-    double t0 = L->hs[k], t1 = L->hs[k + 1];
-    if (t0 < tr->time[0] || t1 > tr->time[tr->n - 1] || t1 - t0 > 2.5) continue;
+  size_t nk = L->whole_cycle ? L->kin.run_count : (L->nhs ? L->nhs - 1 : 0);
+  for (size_t k = 0; k < nk; k++) {
+    double t0, t1;
+    if (L->whole_cycle) {
+      t0 = L->kin.stride[L->kin.run_first + k].hs;
+      t1 = L->kin.stride[L->kin.run_first + k].next_hs;
+    } else {
+      t0 = L->hs[k], t1 = L->hs[k + 1];
+      if (t0 < tr->time[0] || t1 > tr->time[tr->n - 1] || t1 - t0 > 2.5) continue;
+    }
     for (int q = 0; q < NQ; q++) {
       if (!src[q]) continue;
-      GD_TRY(gd_capacity_normalize(buf, NCYCLE, tr->time, src[q], tr->n, t0, t1));
+      int on_cap = q >= Q_HIP_CAP; /* capacity arrays start at cap_i0 */
+      GD_TRY(gd_capacity_normalize(buf, NCYCLE, tr->time + (on_cap ? L->cap_i0 : 0), src[q],
+                                   on_cap ? ncap : tr->n, t0, t1));
       for (int i = 0; i < NCYCLE; i++) {
         double v = buf[i] * scale[q];
         sum[q][i] += v;
@@ -147,13 +182,131 @@ static gdStatus cycle_curves(legRes* L) {
   return GD_OK;
 }
 
+/* the events of a leg with forces: stance from the plates merged with the
+ * given or detected ones (analyze_kinetics.c); with clean strides, the
+ * three-segment hip and knee moments on the trial's clock */
+static gdStatus leg_kinetics(legRes* L, const gdiKinInput* kin, const gdAnalyzeSettings* s, int side,
+                             double mass, char* err, size_t err_sz) {
+  GD_TRY(gdi_kin_leg(&L->kin, kin, side, mass, s->trial.cutoff_hz, L->hs, L->nhs, L->to, L->nto, err, err_sz));
+  if (L->kin.nhs) {
+    gdi_free(L->hs);
+    gdi_free(L->to);
+    L->hs = dup_array(L->kin.hs, L->kin.nhs);
+    L->to = dup_array(L->kin.to, L->kin.nto);
+    if (!L->hs || !L->to) return GD_ERR_NOMEM;
+    L->nhs = L->kin.nhs;
+    L->nto = L->kin.nto;
+    L->events_detected = 0;
+    L->events_source = "from the ground reaction force where the foot was on a plate, else as given or detected";
+  }
+  if (!L->kin.present || !L->kin.run_count) return GD_OK;
+  const gdTrial* tr = &L->tr;
+  const gdKinetics* k = &L->kin.k;
+  const int joint[2] = {GD_HIP_FLEXION, GD_KNEE_FLEXION};
+  for (int j = 0; j < 2; j++) {
+    L->tau3[j] = gdi_malloc(tr->n * sizeof(double));
+    if (!L->tau3[j]) return GD_ERR_NOMEM;
+    for (size_t i = 0; i < tr->n; i++) L->tau3[j][i] = gdi_kin_at(&L->kin, k->moment_Nm[joint[j]], tr->time[i]);
+  }
+  L->whole_cycle = 1;
+  return GD_OK;
+}
+
+/* percent of capacity and actuator demand at the hip and the knee over
+ * samples [i0, i0 + n) with torques tau and the events hs/to */
+static gdStatus leg_strength(legRes* L, const gdModel* m, const gdAnalyzeSettings* s, int side, const char* label,
+                             double speed, size_t i0, size_t n, const double* const tau[2], const double* hs,
+                             size_t nhs, const double* to, size_t nto, gdActuatorWindow window, char* err,
+                             size_t err_sz) {
+  const gdTrial* tr = &L->tr;
+  L->cap_i0 = i0;
+  const double* ang[2] = {L->hip_angle + i0, tr->knee + i0};
+  const double* vel[2] = {tr->qdt + i0, L->knee_vel + i0};
+  for (int j = 0; j < 2; j++) {
+    gdCapacityInput ci = {j ? GD_MVT_KNEE : GD_MVT_HIP, n, tr->time + i0, ang[j], vel[j], tau[j] + i0,
+                          hs, nhs, to, nto};
+    GD_TRY(gd_capacity_run(&s->subject, &ci, NULL, &L->cap[j], err, err_sz));
+  }
+  for (int j = 0; j < 2; j++) {
+    gdActuatorInput ai;
+    memset(&ai, 0, sizeof ai);
+    snprintf(ai.label, sizeof ai.label, "%s %s %s", label, side_name[side], j ? "knee" : "hip");
+    ai.speed = speed;
+    ai.n = n;
+    ai.time = tr->time + i0;
+    ai.velocity = vel[j];
+    ai.torque = tau[j] + i0;
+    ai.damper_torque = j && !L->whole_cycle && m->damper.law != GD_DAMPER_NONE ? tr->tau_damper : NULL;
+    ai.heel_strike = hs;
+    ai.n_heel_strike = nhs;
+    ai.toe_off = to;
+    ai.n_toe_off = nto;
+    ai.window = nto ? window : GD_WINDOW_ALL;
+    gdStatus st = gd_actuator_run(&ai, j ? s->motor : NULL, &L->act[j], err, err_sz);
+    if (st == GD_ERR_NODATA) {
+      /* no complete window: the whole record as one */
+      ai.window = GD_WINDOW_ALL;
+      st = gd_actuator_run(&ai, j ? s->motor : NULL, &L->act[j], err, err_sz);
+    }
+    GD_TRY(st);
+  }
+  return GD_OK;
+}
+
+/* the trial's samples [*i0, *i0 + *n) inside the run of clean strides;
+ * 0 when the three-segment moments do not cover it on the trial's clock */
+static int clean_range(const legRes* L, size_t* i0, size_t* n) {
+  const gdTrial* tr = &L->tr;
+  const gdiKinLeg* K = &L->kin;
+  const gdiKinStride* first = &K->stride[K->run_first];
+  const gdiKinStride* last = &K->stride[K->run_first + K->run_count - 1];
+  size_t a = 0, b = tr->n;
+  while (a < tr->n && tr->time[a] < first->hs) a++;
+  while (b > a && tr->time[b - 1] > last->next_hs) b--;
+  /* one sample beyond each end, so the events lie inside the samples */
+  if (a > 0 && isfinite(L->tau3[0][a - 1]) && isfinite(L->tau3[1][a - 1])) a--;
+  if (b < tr->n && isfinite(L->tau3[0][b]) && isfinite(L->tau3[1][b])) b++;
+  for (size_t i = a; i < b; i++)
+    if (!isfinite(L->tau3[0][i]) || !isfinite(L->tau3[1][i])) return 0;
+  *i0 = a;
+  *n = b - a;
+  return b - a >= 5;
+}
+
+/* strength and demand over the run of clean strides [i0, i0 + n), from
+ * the three-segment moments and the run's events, the whole stride each */
+static gdStatus leg_strength_whole(legRes* L, const gdModel* m, const gdAnalyzeSettings* s, int side,
+                                   const char* label, double speed, size_t i0, size_t n, char* err,
+                                   size_t err_sz) {
+  const gdiKinLeg* K = &L->kin;
+  const gdiKinStride* first = &K->stride[K->run_first];
+  const gdiKinStride* last = &K->stride[K->run_first + K->run_count - 1];
+  size_t ns = K->run_count;
+  double* hs = gdi_malloc((ns + 1) * sizeof *hs);
+  double* to = gdi_malloc(ns * sizeof *to);
+  gdStatus st = !hs || !to ? GD_ERR_NOMEM : GD_OK;
+  for (size_t k = 0; st == GD_OK && k < ns; k++) {
+    hs[k] = first[k].hs;
+    to[k] = first[k].to;
+  }
+  if (st == GD_OK) {
+    hs[ns] = last->next_hs;
+    const double* tau[2] = {L->tau3[0], L->tau3[1]};
+    st = leg_strength(L, m, s, side, label, speed, i0, n, tau, hs, ns + 1, to, ns, GD_WINDOW_STRIDE, err, err_sz);
+  }
+  gdi_free(hs);
+  gdi_free(to);
+  return st;
+}
+
 /* the whole analysis of one leg from time + θt + θs; hs/to (nullable) are
- * known events, otherwise they are detected */
+ * known events, otherwise they are detected; kin (nullable) the input's
+ * forces and markers for the whole-cycle kinetics */
 static gdStatus analyze_leg(legRes* L, const gdModel* m, const gdAnalyzeSettings* s, int side,
                             const char* label, double speed, size_t n, const double* t,
                             const double* qt, const double* qs, const gdTrialInputs* tin,
-                            const double* hs, size_t nhs, const double* to, size_t nto, char* err,
-                            size_t err_sz) {
+                            const double* hs, size_t nhs, const double* to, size_t nto,
+                            const gdiKinInput* kin, double mass, char* err, size_t err_sz) {
   memset(L, 0, sizeof *L);
   L->present = 1;
   GD_TRY(gd_trial_inverse(&L->tr, m, &s->trial, n, t, qt, qs, tin, err, err_sz));
@@ -181,43 +334,23 @@ static gdStatus analyze_leg(legRes* L, const gdModel* m, const gdAnalyzeSettings
     if (nto) memcpy(L->to, to, nto * sizeof(double));
     L->nhs = nhs;
     L->nto = nto;
+    L->events_source = "given";
   } else {
     GD_TRY(detect_events(L, side));
   }
+  if (kin && kin->have_grf) GD_TRY(leg_kinetics(L, kin, s, side, mass, err, err_sz));
 
-  /* percent of capacity at the hip and the knee */
-  const double* ang[2] = {L->hip_angle, tr->knee};
-  const double* vel[2] = {tr->qdt, L->knee_vel};
-  const double* tau[2] = {tr->tau_hip, L->knee_net};
-  for (int j = 0; j < 2; j++) {
-    gdCapacityInput ci = {j ? GD_MVT_KNEE : GD_MVT_HIP, n, tr->time, ang[j], vel[j], tau[j],
-                          L->hs, L->nhs, L->to, L->nto};
-    GD_TRY(gd_capacity_run(&s->subject, &ci, NULL, &L->cap[j], err, err_sz));
-  }
-
-  /* actuator demand at the hip and the knee (window needs toe-offs) */
-  for (int j = 0; j < 2; j++) {
-    gdActuatorInput ai;
-    memset(&ai, 0, sizeof ai);
-    snprintf(ai.label, sizeof ai.label, "%s %s %s", label, side_name[side], j ? "knee" : "hip");
-    ai.speed = speed;
-    ai.n = n;
-    ai.time = tr->time;
-    ai.velocity = vel[j];
-    ai.torque = tau[j];
-    ai.damper_torque = j && m->damper.law != GD_DAMPER_NONE ? tr->tau_damper : NULL;
-    ai.heel_strike = L->hs;
-    ai.n_heel_strike = L->nhs;
-    ai.toe_off = L->to;
-    ai.n_toe_off = L->nto;
-    ai.window = L->nto ? s->window : GD_WINDOW_ALL;
-    gdStatus st = gd_actuator_run(&ai, j ? s->motor : NULL, &L->act[j], err, err_sz);
-    if (st == GD_ERR_NODATA) {
-      /* no complete window: the whole record as one */
-      ai.window = GD_WINDOW_ALL;
-      st = gd_actuator_run(&ai, j ? s->motor : NULL, &L->act[j], err, err_sz);
-    }
-    GD_TRY(st);
+  /* percent of capacity and actuator demand at the hip and the knee: over
+   * the clean strides from the three-segment moments, else over the record
+   * from the two-link torques (actuator window as set: swing by default) */
+  size_t i0 = 0, nc = 0;
+  if (L->whole_cycle && !clean_range(L, &i0, &nc)) L->whole_cycle = 0;
+  if (L->whole_cycle) {
+    GD_TRY(leg_strength_whole(L, m, s, side, label, speed, i0, nc, err, err_sz));
+  } else {
+    const double* tau[2] = {tr->tau_hip, L->knee_net};
+    GD_TRY(leg_strength(L, m, s, side, label, speed, 0, n, tau, L->hs, L->nhs, L->to, L->nto, s->window, err,
+                        err_sz));
   }
   return cycle_curves(L);
 }
@@ -377,14 +510,23 @@ static gdStatus write_timeseries(const char* dir, const legRes* L, const char* m
                            "knee_torque_Nm", "damper_torque_Nm", "knee_power_W", "hip_capacity_pct",
                            "knee_capacity_pct"};
   const double* cols[2 * NV + 1];
+  double* capcol[2][2] = {{NULL, NULL}, {NULL, NULL}};
   size_t nc = 0;
   gdStatus st = gd_table_add_column(t, "time_s", NULL);
   cols[nc++] = ref->tr.time;
   for (int side = 0; side < 2 && st == GD_OK; side++) {
     const legRes* l = &L[side];
     if (!l->present || l->tr.n != n) continue;
+    for (int j = 0; j < 2 && st == GD_OK; j++) {
+      /* capacity covers [cap_i0, cap_i0 + n): NaN elsewhere */
+      capcol[side][j] = gdi_malloc(n * sizeof(double));
+      if (!capcol[side][j]) st = GD_ERR_NOMEM;
+      for (size_t i = 0; st == GD_OK && i < n; i++)
+        capcol[side][j][i] = i >= l->cap_i0 && i - l->cap_i0 < l->cap[j]->n ? l->cap[j]->percent[i - l->cap_i0] : NAN;
+    }
+    if (st != GD_OK) break;
     const double* v[NV] = {l->tr.qt, l->tr.qs, l->tr.knee, l->tr.tau_hip, l->knee_net, l->tr.tau_damper,
-                           l->knee_power, l->cap[0]->percent, l->cap[1]->percent};
+                           l->knee_power, capcol[side][0], capcol[side][1]};
     for (int k = 0; k < NV && st == GD_OK; k++) {
       char name[96];
       snprintf(name, sizeof name, "%s_%s", side_name[side], names[k]);
@@ -399,9 +541,12 @@ static gdStatus write_timeseries(const char* dir, const legRes* L, const char* m
     st = gd_table_append_row(t, row, 0);
   }
   gdi_free(row);
+  for (int side = 0; side < 2; side++) gdi_free(capcol[side][0]), gdi_free(capcol[side][1]);
   if (st == GD_OK) st = gd_table_set_meta(t, "model", model_desc);
   if (st == GD_OK)
-    st = gd_table_set_meta(t, "note", "two-link model without ground reaction: torques hold in swing; stance values are those of a free leg");
+    st = gd_table_set_meta(t, "note", L[0].whole_cycle || L[1].whole_cycle
+                                          ? "two-link model without ground reaction: torques hold in swing; stance values are those of a free leg; capacity from the three-segment moments over the clean strides (kinetics.csv)"
+                                          : "two-link model without ground reaction: torques hold in swing; stance values are those of a free leg");
   char path[4096];
   snprintf(path, sizeof path, "%s/timeseries.csv", dir);
   gdWriteOptions wo = gd_write_default_options;
@@ -411,48 +556,139 @@ static gdStatus write_timeseries(const char* dir, const legRes* L, const char* m
   return st;
 }
 
-/* cycle.csv: 101-point curves per side */
+/* cycle.csv: 101-point curves per side: the two-link quantities and
+ * capacity over the strides analysed, the three-segment kinetics over the
+ * clean strides */
 static gdStatus write_cycle(const char* dir, const legRes* L, char* err, size_t err_sz) {
+  enum { MAXC = 2 * (NQ + GDI_NKQ) };
+  const double* mean[MAXC];
+  const double* sd[MAXC];
+  size_t nc = 0;
   gdTable* t = NULL;
   GD_TRY(gd_table_create(&t));
   gdStatus st = gd_table_add_column(t, "gait_cycle_pct", NULL);
-  int any = 0;
   for (int side = 0; side < 2 && st == GD_OK; side++) {
-    if (!L[side].present || !L[side].n_cycle_strides) continue;
-    any = 1;
-    for (int q = 0; q < NQ && st == GD_OK; q++) {
-      char name[128];
+    const legRes* l = &L[side];
+    char name[128];
+    for (int q = 0; l->present && l->n_cycle_strides && q < NQ && st == GD_OK; q++) {
+      if (l->whole_cycle && q == Q_KNEE_POW) continue; /* in the kinetics curves, per kg */
       snprintf(name, sizeof name, "%s_%s_mean_%s", side_name[side], q_stem[q], q_unit[q]);
       st = gd_table_add_column(t, name, NULL);
       snprintf(name, sizeof name, "%s_%s_sd_%s", side_name[side], q_stem[q], q_unit[q]);
       if (st == GD_OK) st = gd_table_add_column(t, name, NULL);
+      mean[nc] = l->cycle_mean[q], sd[nc++] = l->cycle_sd[q];
+    }
+    for (int q = 0; l->kin.present && l->kin.nclean && q < GDI_NKQ && st == GD_OK; q++) {
+      snprintf(name, sizeof name, "%s_%s_mean_%s", side_name[side], gdi_kq_stem[q], gdi_kq_unit[q]);
+      st = gd_table_add_column(t, name, NULL);
+      snprintf(name, sizeof name, "%s_%s_sd_%s", side_name[side], gdi_kq_stem[q], gdi_kq_unit[q]);
+      if (st == GD_OK) st = gd_table_add_column(t, name, NULL);
+      mean[nc] = l->kin.mean[q], sd[nc++] = l->kin.sd[q];
     }
   }
-  if (!any) {
+  if (!nc) {
     gd_table_free(t);
     return st;
   }
-  double row[1 + 2 * 2 * NQ];
+  double row[1 + 2 * MAXC];
   for (int i = 0; st == GD_OK && i < NCYCLE; i++) {
-    size_t c = 0;
-    row[c++] = i;
-    for (int side = 0; side < 2; side++) {
-      if (!L[side].present || !L[side].n_cycle_strides) continue;
-      for (int q = 0; q < NQ; q++) {
-        row[c++] = L[side].cycle_mean[q][i];
-        row[c++] = L[side].cycle_sd[q][i];
-      }
-    }
+    row[0] = i;
+    for (size_t c = 0; c < nc; c++) row[1 + 2 * c] = mean[c][i], row[2 + 2 * c] = sd[c][i];
     st = gd_table_append_row(t, row, 0);
   }
-  char path[4096], buf[64];
+  char key[64], buf[64];
   for (int side = 0; side < 2 && st == GD_OK; side++) {
     if (!L[side].present) continue;
-    snprintf(path, sizeof path, "%s_strides", side_name[side]);
+    snprintf(key, sizeof key, "%s_strides", side_name[side]);
     snprintf(buf, sizeof buf, "%d", L[side].n_cycle_strides);
-    st = gd_table_set_meta(t, path, buf);
+    st = gd_table_set_meta(t, key, buf);
+    if (st != GD_OK || !L[side].kin.present) continue;
+    snprintf(key, sizeof key, "%s_clean_strides", side_name[side]);
+    snprintf(buf, sizeof buf, "%zu", L[side].kin.nclean);
+    st = gd_table_set_meta(t, key, buf);
   }
+  if (st == GD_OK && (L[0].kin.present || L[1].kin.present))
+    st = gd_table_set_meta(t, "kinetics",
+                           "three-segment net internal moments (N·m/kg) and powers (W/kg) over the clean strides; "
+                           "hip/knee torque and capacity of a leg with clean strides are the three-segment ones over "
+                           "its run of consecutive clean strides");
+  char path[4096];
   snprintf(path, sizeof path, "%s/cycle.csv", dir);
+  gdWriteOptions wo = gd_write_default_options;
+  wo.precision = 7;
+  if (st == GD_OK) st = gd_csv_write(t, path, &wo, err, err_sz);
+  gd_table_free(t);
+  return st;
+}
+
+/* kinetics.csv: the three-segment results per sample of the legs that have
+ * them (both legs come from the same marker table, so share its clock) */
+static gdStatus write_kinetics(const char* dir, const legRes* L, const gdiKinInput* kin, char* err,
+                               size_t err_sz) {
+  const gdKinetics* ref = L[1].kin.present ? &L[1].kin.k : L[0].kin.present ? &L[0].kin.k : NULL;
+  if (!ref) return GD_OK;
+  static const char* const jn[GD_NE_NJOINT] = {"ankle_plantarflexion", "knee_flexion", "hip_flexion"};
+  static const char* const pn[GD_NE_NJOINT] = {"ankle", "knee", "hip"};
+  enum { MAXC = 1 + 2 * (6 * GD_NE_NJOINT + 4) };
+  const double* col[MAXC];
+  size_t stride[MAXC], nc = 0;
+  double* contact[2] = {NULL, NULL};
+  gdTable* t = NULL;
+  GD_TRY(gd_table_create(&t));
+  gdStatus st = gd_table_add_column(t, "time_s", NULL);
+  col[nc] = ref->time, stride[nc++] = 1;
+  for (int side = 0; side < 2 && st == GD_OK; side++) {
+    if (!L[side].kin.present || L[side].kin.k.n != ref->n) continue;
+    contact[side] = gdi_malloc(ref->n * sizeof(double));
+    if (!contact[side]) st = GD_ERR_NOMEM;
+    for (size_t i = 0; st == GD_OK && i < ref->n; i++) contact[side][i] = L[side].kin.k.contact[i];
+  }
+  for (int side = 0; side < 2 && st == GD_OK; side++) {
+    const gdKinetics* k = &L[side].kin.k;
+    if (!L[side].kin.present || k->n != ref->n) continue;
+    char name[128];
+#define KCOL(arr, step, ...)                                       \
+  do {                                                             \
+    snprintf(name, sizeof name, __VA_ARGS__);                      \
+    if (st == GD_OK) st = gd_table_add_column(t, name, NULL);      \
+    col[nc] = (arr), stride[nc++] = (step);                        \
+  } while (0)
+    for (int j = GD_NE_NJOINT - 1; j >= 0; j--) {
+      KCOL(k->angle_rad[j], 1, "%s_%s_rad", side_name[side], jn[j]);
+      KCOL(k->moment_Nm[j], 1, "%s_%s_moment_Nm", side_name[side], jn[j]);
+      KCOL(k->moment_Nm_per_kg[j], 1, "%s_%s_moment_Nm_per_kg", side_name[side], jn[j]);
+      KCOL(k->power_W[j], 1, "%s_%s_power_W", side_name[side], pn[j]);
+      KCOL(k->power_W_per_kg[j], 1, "%s_%s_power_W_per_kg", side_name[side], pn[j]);
+    }
+    KCOL(k->grf_N, 2, "%s_grf_forward_N", side_name[side]);
+    KCOL(k->grf_N + 1, 2, "%s_grf_up_N", side_name[side]);
+    KCOL(k->cop_m, 2, "%s_cop_forward_m", side_name[side]);
+    KCOL(contact[side], 1, "%s_contact", side_name[side]);
+#undef KCOL
+  }
+  double* row = st == GD_OK ? gdi_malloc(nc * sizeof *row) : NULL;
+  if (st == GD_OK && !row) st = GD_ERR_NOMEM;
+  for (size_t i = 0; st == GD_OK && i < ref->n; i++) {
+    for (size_t c = 0; c < nc; c++) row[c] = col[c][i * stride[c]];
+    st = gd_table_append_row(t, row, 0);
+  }
+  gdi_free(row);
+  gdi_free(contact[0]);
+  gdi_free(contact[1]);
+  char buf[512];
+  snprintf(buf, sizeof buf, "%g", ref->cutoff_hz);
+  if (st == GD_OK) st = gd_table_set_meta(t, "marker_cutoff_hz", buf);
+  snprintf(buf, sizeof buf, "%g", ref->force_cutoff_hz);
+  if (st == GD_OK) st = gd_table_set_meta(t, "force_cutoff_hz", buf);
+  if (st == GD_OK) st = gd_table_set_meta(t, "forces", kin->source);
+  snprintf(buf, sizeof buf, "%g", ref->body_mass);
+  if (st == GD_OK) st = gd_table_set_meta(t, "body_mass_kg", buf);
+  if (st == GD_OK)
+    st = gd_table_set_meta(t, "convention",
+                           "net internal joint moments, positive sense in the name (hip flexion, knee flexion, ankle "
+                           "plantarflexion); power = moment x joint angular velocity; sagittal plane (forward, up)");
+  char path[4096];
+  snprintf(path, sizeof path, "%s/kinetics.csv", dir);
   gdWriteOptions wo = gd_write_default_options;
   wo.precision = 7;
   if (st == GD_OK) st = gd_csv_write(t, path, &wo, err, err_sz);
@@ -560,11 +796,60 @@ static gdStatus write_actuator(const char* dir, const actRow* rows, size_t n, ch
   return gd_atomic_commit(af, err, err_sz);
 }
 
+/* JSON number that stays valid for non-finite values (null) */
+static void json_num(cJSON* o, const char* key, double v) {
+  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
+  else cJSON_AddNullToObject(o, key);
+}
+
+/* one leg's whole-cycle kinetics: strides clean or not (and why), peaks */
+static void json_kinetics(cJSON* o, const gdiKinLeg* K) {
+  if (K->note[0]) cJSON_AddStringToObject(o, "note", K->note);
+  cJSON_AddNumberToObject(o, "strides", (double)K->nstride);
+  cJSON_AddNumberToObject(o, "clean_strides", (double)K->nclean);
+  cJSON* a = cJSON_AddArrayToObject(o, "stride_list");
+  for (size_t j = 0; j < K->nstride; j++) {
+    const gdiKinStride* s = &K->stride[j];
+    cJSON* e = cJSON_CreateObject();
+    json_num(e, "hs_s", s->hs);
+    json_num(e, "to_s", s->to);
+    json_num(e, "next_hs_s", s->next_hs);
+    cJSON_AddBoolToObject(e, "clean", s->clean);
+    if (!s->clean) cJSON_AddStringToObject(e, "why_not", s->why);
+    cJSON_AddItemToArray(a, e);
+  }
+  if (!K->present) return;
+  const gdKinetics* k = &K->k;
+  char used[400];
+  snprintf(used, sizeof used, "hip %s, knee %s, ankle %s, heel %s, toe %s", k->hip_name, k->knee_name, k->ankle_name,
+           k->heel_name, k->toe_name);
+  cJSON_AddStringToObject(o, "markers", used);
+  json_num(o, "body_mass_kg", k->body_mass);
+  json_num(o, "marker_cutoff_hz", k->cutoff_hz);
+  json_num(o, "force_cutoff_hz", k->force_cutoff_hz);
+  static const char* const jn[GD_NE_NJOINT] = {"ankle", "knee", "hip"};
+  for (int j = GD_NE_NJOINT - 1; j >= 0 && K->nclean; j--) {
+    /* peaks of the mean clean-stride curves */
+    cJSON* c = cJSON_AddObjectToObject(o, jn[j]);
+    const double* mom = K->mean[j == GD_HIP_FLEXION ? KQ_HIP_MOMENT : j == GD_KNEE_FLEXION ? KQ_KNEE_MOMENT : KQ_ANKLE_MOMENT];
+    const double* pow = K->mean[j == GD_HIP_FLEXION ? KQ_HIP_POWER : j == GD_KNEE_FLEXION ? KQ_KNEE_POWER : KQ_ANKLE_POWER];
+    double mmax = -INFINITY, mmin = INFINITY, pmax = -INFINITY, pmin = INFINITY;
+    for (int i = 0; i < GDI_NCYCLE; i++) {
+      mmax = fmax(mmax, mom[i]), mmin = fmin(mmin, mom[i]);
+      pmax = fmax(pmax, pow[i]), pmin = fmin(pmin, pow[i]);
+    }
+    json_num(c, "max_moment_Nm_per_kg", mmax);
+    json_num(c, "min_moment_Nm_per_kg", mmin);
+    json_num(c, "max_power_W_per_kg", pmax);
+    json_num(c, "min_power_W_per_kg", pmin);
+  }
+}
+
 /* summary figures of one leg into a JSON object */
 static void json_leg(cJSON* o, const legRes* l) {
   cJSON_AddNumberToObject(o, "samples", (double)l->tr.n);
   cJSON_AddNumberToObject(o, "rate_hz", l->tr.rate_hz);
-  cJSON_AddStringToObject(o, "events", l->events_detected ? "detected from the shank angular velocity" : "given");
+  cJSON_AddStringToObject(o, "events", l->events_source ? l->events_source : "given");
   cJSON_AddNumberToObject(o, "heel_strikes", (double)l->nhs);
   cJSON_AddNumberToObject(o, "strides_in_cycle", l->n_cycle_strides);
   const char* jn[2] = {"hip", "knee"};
@@ -579,6 +864,10 @@ static void json_leg(cJSON* o, const legRes* l) {
     cJSON_AddNumberToObject(c, "peak_positive_power_W", act->peak_power_pos.max);
     cJSON_AddNumberToObject(c, "peak_negative_power_W", act->peak_power_neg.mean);
   }
+  cJSON_AddStringToObject(o, "capacity_and_demand",
+                          l->whole_cycle ? "three-segment moments over the run of consecutive clean strides, whole strides"
+                                         : "two-link torques (a free leg in stance)");
+  if (l->kin.nhs || l->kin.present || l->kin.note[0]) json_kinetics(cJSON_AddObjectToObject(o, "kinetics"), &l->kin);
 }
 
 /* summary.json */
@@ -596,12 +885,6 @@ static gdStatus write_summary(const char* dir, cJSON* root, char* err, size_t er
   }
   cJSON_free(text);
   return st;
-}
-
-/* JSON number that stays valid for non-finite values (null) */
-static void json_num(cJSON* o, const char* key, double v) {
-  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
-  else cJSON_AddNullToObject(o, key);
 }
 
 /* model and subject description */
@@ -696,12 +979,6 @@ static void input_free(legInput* in) {
   memset(in, 0, sizeof *in);
 }
 
-/* copy of n doubles, NULL when out of memory */
-static double* dup_array(const double* v, size_t n) {
-  double* r = gdi_malloc((n ? n : 1) * sizeof *r);
-  if (r && n) memcpy(r, v, n * sizeof *r);
-  return r;
-}
 
 /* foot strikes and foot offs of the C3D EVENT group, per side */
 static gdStatus read_c3d_events(legInput* in, const char* path, char* err, size_t err_sz) {
@@ -906,11 +1183,59 @@ static void progress(const gdAnalyzeSettings* s, double f, const char* stage) {
   if (s->progress) s->progress(s->progress_user, f, stage);
 }
 
+/* the forces of a trial: where they came from, each plate's zeroing, each
+ * contact and whether it was used; the validity statement for whole cycles */
+static void json_forces(cJSON* root, const gdiKinInput* kin, const legRes* L) {
+  if (!kin->have_grf && !kin->note[0]) return;
+  cJSON* o = cJSON_AddObjectToObject(root, "forces");
+  cJSON_AddStringToObject(o, "source", kin->have_grf ? kin->source : "none used");
+  if (kin->note[0]) cJSON_AddStringToObject(o, "note", kin->note);
+  json_num(o, "body_mass_in_file_kg", kin->file_mass_kg);
+  cJSON* pl = cJSON_AddArrayToObject(o, "plates");
+  for (int i = 0; i < kin->c3d.nplates; i++) {
+    const gdC3dPlateGrf* p = &kin->c3d.plate[i];
+    cJSON* e = cJSON_CreateObject();
+    cJSON_AddNumberToObject(e, "plate", i + 1);
+    cJSON_AddBoolToObject(e, "zeroed", p->zeroed);
+    json_num(e, "zero_period_start_s", p->t_start);
+    json_num(e, "zero_period_end_s", p->t_end);
+    if (p->note[0]) cJSON_AddStringToObject(e, "note", p->note);
+    cJSON_AddItemToArray(pl, e);
+  }
+  cJSON* co = cJSON_AddArrayToObject(o, "contacts");
+  for (size_t i = 0; i < kin->c3d.ncontacts; i++) {
+    const gdC3dContact* c = &kin->c3d.contacts[i];
+    cJSON* e = cJSON_CreateObject();
+    cJSON_AddNumberToObject(e, "plate", c->plate + 1);
+    cJSON_AddStringToObject(e, "foot", c->side == 0 ? "right" : c->side == 1 ? "left" : "none");
+    json_num(e, "start_s", c->t_start);
+    json_num(e, "end_s", c->t_end);
+    json_num(e, "peak_N", c->peak_N);
+    cJSON_AddStringToObject(e, "status", gd_c3d_contact_status_str(c->status));
+    if (c->reason[0]) cJSON_AddStringToObject(e, "why_not", c->reason);
+    cJSON_AddItemToArray(co, e);
+  }
+  if (L[0].kin.present || L[1].kin.present)
+    cJSON_ReplaceItemInObject(
+        root, "validity",
+        cJSON_CreateString("hip, knee and ankle moments and powers over the whole gait cycle from the three-segment "
+                           "model (foot, shank, thigh) with the measured ground reaction force, averaged over the "
+                           "clean strides (legs.<side>.kinetics.stride_list says which and why not); the two-link "
+                           "torques of timeseries.csv hold in swing only. Capacity and actuator demand of a leg with "
+                           "clean strides use the three-segment moments over whole strides"));
+}
+
 /* write every file of one analysed trial */
-static gdStatus write_trial(const char* dir, const legRes* L, const gyroRes* g, const gdModel* m,
-                            const gdAnalyzeSettings* s, cJSON* root, gdAnalyzeSummary* sum, char* err,
-                            size_t err_sz) {
+static gdStatus write_trial(const char* dir, const legRes* L, const gyroRes* g, const gdiKinInput* kin,
+                            const gdModel* m, const gdAnalyzeSettings* s, cJSON* root, gdAnalyzeSummary* sum,
+                            char* err, size_t err_sz) {
   GD_TRY(make_dir(dir, err, err_sz));
+  if (kin) {
+    GD_TRY(write_kinetics(dir, L, kin, err, err_sz));
+    json_forces(root, kin, L);
+    sum->n_kinetics += L[0].kin.present || L[1].kin.present;
+    for (int side = 0; side < 2; side++) sum->n_clean_strides[side] = (int)L[side].kin.nclean;
+  }
   char desc[256];
   snprintf(desc, sizeof desc, "%s (%s)", m->source, m->name);
   GD_TRY(write_timeseries(dir, L, desc, err, err_sz));
@@ -982,7 +1307,7 @@ static gdStatus run_synthetic(const gdModel* m, const char* outdir, const gdAnal
       }
       if (st == GD_OK)
         st = analyze_leg(&L[2 * k + side], m, s, side, label, tr[k].speed, tr[k].n, tr[k].t, leg->thigh.angle,
-                         leg->shank.angle, &tin, hs, nhs, to, nto, err, err_sz);
+                         leg->shank.angle, &tin, hs, nhs, to, nto, NULL, 0.0, err, err_sz);
       gdi_free(hs);
       gdi_free(to);
     }
@@ -1014,7 +1339,7 @@ static gdStatus run_synthetic(const gdModel* m, const char* outdir, const gdAnal
     cJSON* sp = cJSON_AddArrayToObject(root, "speeds_m_s");
     for (int k = 0; k < ns; k++) cJSON_AddItemToArray(sp, cJSON_CreateNumber(tr[k].speed));
     json_model(root, m, s);
-    st = write_trial(outdir, &L[2 * main_k], &g, m, s, root, sum, err, err_sz);
+    st = write_trial(outdir, &L[2 * main_k], &g, NULL, m, s, root, sum, err, err_sz);
   }
   if (st == GD_OK) st = write_actuator(outdir, rows, (size_t)ns, err, err_sz);
   if (st == GD_OK) st = write_summary(outdir, root, err, err_sz);
@@ -1262,13 +1587,31 @@ static gdStatus run_file(const gdModel* m, const char* path, const char* dir, co
       return run_gyro_file(m, path, dir, q, sum, err, err_sz);
     }
   }
-  if (fmt == GD_FORMAT_CSV) st = read_csv_kinematics(&in, path, err, err_sz);
-  else if (fmt == GD_FORMAT_MOT) st = read_mot_kinematics(&in, path, err, err_sz);
+  if (fmt == GD_FORMAT_CSV) {
+    st = read_csv_kinematics(&in, path, err, err_sz);
+    if (st != GD_OK && st != GD_ERR_NOMEM) {
+      /* not an angle table: a marker table (the GaitAnalysisToolKit layout, with gaps)? */
+      char angles_err[1024];
+      snprintf(angles_err, sizeof angles_err, "%s", err ? err : "");
+      input_free(&in);
+      if (read_marker_kinematics(&in, path, fmt, NULL, 0) != GD_OK) {
+        input_free(&in);
+        if (err) gdi_errf(err, err_sz, st, "%s", angles_err);
+      } else {
+        st = GD_OK;
+      }
+    }
+  } else if (fmt == GD_FORMAT_MOT) st = read_mot_kinematics(&in, path, err, err_sz);
   else if (fmt == GD_FORMAT_C3D || fmt == GD_FORMAT_TRC) st = read_marker_kinematics(&in, path, fmt, err, err_sz);
   else
     st = gdi_errf(err, err_sz, GD_ERR_UNSUPPORTED,
                   "%s: unknown input type (expected kinematics as .csv with units in the column names, an OpenSim "
                   ".mot/.sto IK file, or markers as .c3d/.trc)", path);
+  /* ground reaction forces of the input (or of --grf) with its markers */
+  gdiKinInput kin;
+  memset(&kin, 0, sizeof kin);
+  if (st == GD_OK) st = gdi_kin_input_read(&kin, path, fmt, s->grf_path, err, err_sz);
+  double mass = s->body_mass_kg > 0 ? s->body_mass_kg : isfinite(kin.file_mass_kg) ? kin.file_mass_kg : s->subject.mass;
   char label[96];
   file_stem(label, sizeof label, path);
   for (int side = 0; side < 2 && st == GD_OK; side++) {
@@ -1276,7 +1619,7 @@ static gdStatus run_file(const gdModel* m, const char* path, const char* dir, co
     size_t n = in.ts[side] ? in.ns[side] : in.n;
     const double* t = in.ts[side] ? in.ts[side] : in.t;
     st = analyze_leg(&L[side], m, s, side, label, NAN, n, t, in.qt[side], in.qs[side], NULL, in.hs[side],
-                     in.nhs[side], in.to[side], in.nto[side], err, err_sz);
+                     in.nhs[side], in.to[side], in.nto[side], &kin, mass, err, err_sz);
     if (st != GD_OK) {
       /* name the file in messages of the pipeline */
       char tmp[1024];
@@ -1290,7 +1633,7 @@ static gdStatus run_file(const gdModel* m, const char* path, const char* dir, co
     cJSON_AddStringToObject(root, "gaitdyn_version", GD_VERSION_STRING);
     cJSON_AddStringToObject(root, "input", path);
     json_model(root, m, s);
-    st = write_trial(dir, L, NULL, m, s, root, sum, err, err_sz);
+    st = write_trial(dir, L, NULL, &kin, m, s, root, sum, err, err_sz);
   }
   if (st == GD_OK) {
     int side = L[1].present ? 1 : 0;
@@ -1304,6 +1647,7 @@ static gdStatus run_file(const gdModel* m, const char* path, const char* dir, co
   if (st == GD_OK) st = write_summary(dir, root, err, err_sz);
   cJSON_Delete(root);
   input_free(&in);
+  gdi_kin_input_free(&kin);
   return st;
 }
 

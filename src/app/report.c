@@ -283,7 +283,12 @@ static gdStatus cycle_figures(report* r, const textTable* t) {
       /* sentence case for the title: "Knee torque" */
       if (title[0] >= 'a' && title[0] <= 'z') title[0] = (char)(title[0] - 'a' + 'A');
       snprintf(fname, sizeof fname, "cycle_%.*s", (int)stem_len, stem);
-      snprintf(caption, sizeof caption, "%s over the gait cycle (heel strike to heel strike, 101 points): mean ± SD across strides.", title);
+      int kinetic = strstr(title, "moment") || (strstr(title, "power") && u == GD_UNIT_W_KG);
+      snprintf(caption, sizeof caption, "%s over the gait cycle (heel strike to heel strike, 101 points): mean ± SD across %s.%s",
+               title, kinetic ? "the clean force-plate strides" : "strides",
+               kinetic ? " Three-segment model (foot, shank, thigh) with the measured ground reaction force; net "
+                         "internal moment, positive in the sense the name gives; power = moment × joint angular velocity."
+                       : "");
       gdPlot p = {title, "gait cycle (%)", ylabel, s, ns, 0, 100, NAN, NAN, NULL, 0, NULL, 0, 0};
       st = add_figure(r, &p, fname, caption);
     }
@@ -471,6 +476,19 @@ static void key_rows(FILE* f, const cJSON* sum) {
     {"legs.left.knee.peak_torque_Nm", "left knee, peak torque in the actuator window (N·m)"},
     {"legs.left.knee.peak_capacity_swing_pct", "left knee, peak % of strength capacity in swing"},
     {"legs.left.hip.peak_capacity_swing_pct", "left hip, peak % of strength capacity in swing"},
+    {"forces.source", "ground reaction forces"},
+    {"legs.right.kinetics.clean_strides", "right leg, clean force-plate strides"},
+    {"legs.right.kinetics.knee.max_moment_Nm_per_kg", "right knee, peak flexion moment, mean clean stride (N·m/kg)"},
+    {"legs.right.kinetics.knee.min_moment_Nm_per_kg", "right knee, peak extension moment, mean clean stride (N·m/kg, negative)"},
+    {"legs.right.kinetics.ankle.max_moment_Nm_per_kg", "right ankle, peak plantarflexion moment, mean clean stride (N·m/kg)"},
+    {"legs.right.kinetics.ankle.max_power_W_per_kg", "right ankle, peak power generation, mean clean stride (W/kg)"},
+    {"legs.right.kinetics.hip.max_moment_Nm_per_kg", "right hip, peak flexion moment, mean clean stride (N·m/kg)"},
+    {"legs.right.kinetics.hip.min_moment_Nm_per_kg", "right hip, peak extension moment, mean clean stride (N·m/kg, negative)"},
+    {"legs.left.kinetics.clean_strides", "left leg, clean force-plate strides"},
+    {"legs.left.kinetics.knee.min_moment_Nm_per_kg", "left knee, peak extension moment, mean clean stride (N·m/kg, negative)"},
+    {"legs.left.kinetics.ankle.max_moment_Nm_per_kg", "left ankle, peak plantarflexion moment, mean clean stride (N·m/kg)"},
+    {"legs.left.kinetics.ankle.max_power_W_per_kg", "left ankle, peak power generation, mean clean stride (W/kg)"},
+    {"forces.note", "forces: note"},
     {"validity", "validity"},
   };
   for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
@@ -492,6 +510,42 @@ static char* slurp(const char* path) {
   size_t n;
   return gdi_read_file(path, ((size_t)1 << 26) - 1, NULL, &s, &n, NULL, 0) == GD_OK ? s : NULL;
 }
+
+/* which strides had a clean plate strike, per leg, and the plates' contacts */
+static void force_rows(FILE* f, const cJSON* sum) {
+  const cJSON* forces = json_at(sum, "forces");
+  if (!forces) return;
+  fputs("<h2>Force plates and clean strides</h2>\n<p>", f);
+  const cJSON* src = cJSON_GetObjectItemCaseSensitive(forces, "source");
+  html_text(f, cJSON_IsString(src) ? src->valuestring : "");
+  fputs(". A stride is <em>clean</em> when its whole stance was measured by a force plate under that foot alone; "
+        "only clean strides enter the moment and power curves.</p>\n", f);
+  fputs("<div class=\"tw\"><table><thead><tr><th>leg</th><th>heel strike (s)</th><th>toe-off (s)</th>"
+        "<th>next heel strike (s)</th><th>clean</th><th>why not</th></tr></thead><tbody>\n", f);
+  const char* side[2] = {"left", "right"};
+  for (int k = 0; k < 2; k++) {
+    char path[64];
+    snprintf(path, sizeof path, "legs.%s.kinetics.stride_list", side[k]);
+    const cJSON* list = json_at(sum, path);
+    for (const cJSON* e = list ? list->child : NULL; e; e = e->next) {
+      const cJSON* hs = cJSON_GetObjectItemCaseSensitive(e, "hs_s");
+      const cJSON* to = cJSON_GetObjectItemCaseSensitive(e, "to_s");
+      const cJSON* nx = cJSON_GetObjectItemCaseSensitive(e, "next_hs_s");
+      const cJSON* why = cJSON_GetObjectItemCaseSensitive(e, "why_not");
+      fprintf(f, "<tr><td>%s</td>", side[k]);
+      const cJSON* v[3] = {hs, to, nx};
+      for (int i = 0; i < 3; i++) {
+        if (cJSON_IsNumber(v[i])) fprintf(f, "<td>%.3f</td>", v[i]->valuedouble);
+        else fputs("<td>–</td>", f);
+      }
+      fprintf(f, "<td>%s</td><td style=\"text-align:left\">", cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(e, "clean")) ? "yes" : "no");
+      if (cJSON_IsString(why)) html_text(f, why->valuestring);
+      fputs("</td></tr>\n", f);
+    }
+  }
+  fputs("</tbody></table></div>\n", f);
+}
+
 
 gdStatus gd_report_html(const char* dir, const char* html_path, const gdReportOptions* opt,
                         int* nfigures, char* err, size_t err_sz) {
@@ -583,6 +637,7 @@ gdStatus gd_report_html(const char* dir, const char* html_path, const gdReportOp
       html_text(f, r->fig[i].caption);
       fputs("</figcaption></figure>\n", f);
     }
+    if (summary) force_rows(f, summary);
     if (have_str > 0) {
       fputs("<h2>Strides</h2>\n", f);
       html_table(f, &str, opt->max_table_rows);

@@ -19,11 +19,20 @@
  *     its simulated thigh/shank gyroscopes (with realistic noise and bias)
  *     through event detection and stride length (events.h, spatial.h),
  *     compared with the walker's exact truth.
+ *   ground reaction forces (C3D force platforms, the FP columns of a marker
+ *     table, or settings.grf_path beside a marker file; an IK file with
+ *     grf_path gets its strides from the forces)
+ *     → three-segment (foot, shank, thigh) inverse dynamics over the whole
+ *       cycle (trial/kinetics.h): hip, knee and ankle net internal moments
+ *       (N·m/kg) and powers (W/kg), stance and swing from the forces, the
+ *       strides whose stance one plate measured under that foot alone
+ *       ("clean") averaged, the others listed with the reason; capacity and
+ *       actuator demand then cover whole clean strides.
  * Results go to a directory (docs/results.md) that gd_report_html() turns
- * into a page. The two-link model has no ground reaction force: its joint
- * torques are the real ones in swing; stance values are those of a free leg
- * and are marked as such (the actuator demand uses the swing window by
- * default). Analysis layer: allocates, never prints; progress through an
+ * into a page. Without forces the two-link model has no ground reaction: its
+ * joint torques are the real ones in swing; stance values are those of a
+ * free leg and are marked as such (the actuator demand uses the swing window
+ * by default). Analysis layer: allocates, never prints; progress through an
  * optional callback. */
 #ifndef GAITDYN_ANALYZE_H
 #define GAITDYN_ANALYZE_H
@@ -53,10 +62,15 @@ typedef struct gdAnalyzeSettings {
   gdActuatorWindow window;    /* actuator window (GD_WINDOW_SWING: where the model holds) */
   gdProgressFn progress;      /* nullable */
   void* progress_user;
+  const char* grf_path;       /* ground reaction forces for every input (.mot/.sto + ExternalLoads .xml,
+                                 CSV; grf_read.h), NULL: the input's own (C3D plates, FP columns) */
+  double body_mass_kg;        /* kg for the whole-cycle kinetics; 0: the file's (C3D metadata), else
+                                 subject.mass */
 } gdAnalyzeSettings;
 
 /* trial defaults; young male 75 kg 1.75 m; speeds 0.8/1.2/1.6 m/s; 12 strides;
- * no motor; swing window; no progress */
+ * no motor; swing window; no progress; the input's own forces; mass from the
+ * file or the subject */
 GD_API extern const gdAnalyzeSettings gd_analyze_default_settings;
 
 /* What one gd_analyze call did (for the caller's message). */
@@ -66,6 +80,8 @@ typedef struct gdAnalyzeSummary {
   int n_gyro_inputs;     /* of them gyroscope recordings (events and strides, no torques) */
   int n_strides[2];      /* strides found per side (main trial) [left, right] */
   double knee_peak_torque; /* N·m, largest mean peak knee actuator torque over the trials */
+  int n_kinetics;        /* inputs with whole-cycle kinetics (kinetics.csv written) */
+  int n_clean_strides[2]; /* clean force-plate strides [left, right] (main trial) */
   char first_file[256];  /* a results file written, for messages */
 } gdAnalyzeSummary;
 
