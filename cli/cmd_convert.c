@@ -300,6 +300,12 @@ int gd_cmd_convert(int argc, char** argv) {
     /* C3D: the marker trajectories (gaps stay NaN, as in .trc) */
     gdC3d* c3d = NULL;
     s = gd_c3d_open(&c3d, in, err, sizeof err);
+    /* what the reader repaired (also in the output's c3d_warnings metadata) */
+    for (const char* w = s == GD_OK ? gd_c3d_warnings(c3d) : ""; *w;) {
+      int len = (int)strcspn(w, "\n");
+      fprintf(stderr, "gaitdyn convert: warning: %s: %.*s\n", in, len, w);
+      w += len + (w[len] == '\n');
+    }
     if (s == GD_OK) s = gd_c3d_points_table(c3d, 1, &t, err, sizeof err);
     gd_c3d_close(c3d);
   } else

@@ -125,6 +125,14 @@ static int info_c3d(const char* path, int params, int labels) {
     printf("\n");
   }
   free(F);
+  /* what the reader repaired (docs/c3d.md): in the summary and on stderr */
+  printf("warnings: %d\n", in->warning_count);
+  for (const char* w = gd_c3d_warnings(c); *w;) {
+    int len = (int)strcspn(w, "\n");
+    printf("  %.*s\n", len, w);
+    fprintf(stderr, "gaitdyn info: warning: %s: %.*s\n", path, len, w);
+    w += len + (w[len] == '\n');
+  }
   printf("groups: %d, parameters: %d\n", in->group_count, in->param_count);
   for (int g = 0; g < in->group_count; g++) {
     int id = 0, locked = 0, np = 0;
