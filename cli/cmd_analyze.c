@@ -36,8 +36,21 @@ static void help(FILE* f) {
           "knee_flexion_*), or an OpenSim .mot/.sto IK file (hip_flexion_l|r, knee_angle_l|r,\n"
           "pelvis_tilt; inDegrees honoured). Several inputs: one sub-directory each.\n"
           "\n"
+          "Ground reaction forces (C3D force platforms, the FP<k> columns of a GTK marker\n"
+          "table such as rawdata.txt, or --grf FILE) are used without being asked: hip, knee\n"
+          "and ankle net internal moments (N·m/kg) and powers (W/kg) over the whole gait\n"
+          "cycle from a three-segment model (foot, shank, thigh; markers and forces low-pass\n"
+          "filtered at the same --cutoff), stance and swing from the forces, averaged over\n"
+          "the clean strides (the whole stance on one plate, that foot alone; the report\n"
+          "lists the others and why); capacity and actuator demand then cover whole clean\n"
+          "strides. An IK file with --grf gets its strides from the forces (the moments over\n"
+          "the whole cycle need the markers).\n"
+          "\n"
           "  -o, --output DIR     results directory (default gaitdyn-results)\n"
-          "  --cutoff HZ          zero-lag low-pass of the angles, 0 = off (default 6)\n"
+          "  --grf FILE           ground reaction forces for the input: OpenSim ExternalLoads\n"
+          "                       .xml (with its .mot), a *_grf.mot, or a CSV (see gaitdyn inverse)\n"
+          "  --cutoff HZ          zero-lag low-pass of the angles (and of markers and forces for\n"
+          "                       the whole-cycle kinetics), 0 = off (default 6)\n"
           "  --age-group G        strength table age group: 18-25 (default), 55-65, 65+\n"
           "                       (sex, mass and height come from the model options)\n"
           "  --motor FILE.json    check the knee demand against a motor + gearbox\n"
@@ -48,11 +61,13 @@ static void help(FILE* f) {
           "\n"
           "model:\n%s\n"
           "Results (docs/results.md): summary.json, timeseries.csv, cycle.csv, events.csv,\n"
-          "strides.csv, actuator.csv, figures/, report.html.\n"
+          "strides.csv, actuator.csv, kinetics.csv (with forces), figures/, report.html.\n"
           "\n"
           "examples:\n"
           "  gaitdyn analyze                                  built-in synthetic trial\n"
-          "  gaitdyn analyze walk_ik.mot --mass 72.6 --height 1.80 -o out\n",
+          "  gaitdyn analyze walk_ik.mot --mass 72.6 --height 1.80 -o out\n"
+          "  gaitdyn analyze gait-pig.c3d -o pig          force plates: whole-cycle moments\n"
+          "  gaitdyn analyze walk.trc --grf walk_grf.xml --mass 72.6 --height 1.80 -o out\n",
           gd_cli_model_help);
 }
 
@@ -69,7 +84,10 @@ int gd_cmd_analyze(int argc, char** argv) {
     const char* v;
     int j = i;
     /* a bad mass or height is reported by gd_cli_model_parse below */
-    if ((v = gd_args_value(argc, argv, &j, "--mass", NULL))) (void)gd_args_number(v, &s.subject.mass);
+    if ((v = gd_args_value(argc, argv, &j, "--mass", NULL))) {
+      (void)gd_args_number(v, &s.subject.mass);
+      s.body_mass_kg = s.subject.mass; /* the kinetics' mass too, over the file's */
+    }
     else if ((v = gd_args_value(argc, argv, &j, "--height", NULL))) (void)gd_args_number(v, &s.subject.height);
     else if ((v = gd_args_value(argc, argv, &j, "--sex", NULL)))
       s.subject.sex = (v[0] == 'f' || v[0] == 'F') ? GD_MVT_FEMALE : GD_MVT_MALE;
@@ -91,6 +109,8 @@ int gd_cmd_analyze(int argc, char** argv) {
       v = !strncmp(a, "--output=", 9) ? a + 9 : i + 1 < argc ? argv[++i] : NULL;
       if (!v) goto missing;
       outdir = v;
+    } else if ((v = gd_args_value(argc, argv, &i, "--grf", NULL))) {
+      s.grf_path = v;
     } else if ((v = gd_args_value(argc, argv, &i, "--cutoff", NULL))) {
       if (!gd_args_real(v, 0, INFINITY, GD_ARGS_CLOSED, &s.trial.cutoff_hz)) {
         free(inputs);
@@ -166,8 +186,11 @@ int gd_cmd_analyze(int argc, char** argv) {
   } else {
     printf("strides: left %d, right %d; largest mean peak knee actuator torque %.1f N·m\n", sum.n_strides[0],
            sum.n_strides[1], sum.knee_peak_torque);
-    printf("results: %s/ (summary.json, timeseries.csv, cycle.csv, events.csv, strides.csv, actuator.csv)\n",
-           outdir);
+    if (sum.n_kinetics)
+      printf("whole-cycle kinetics: clean force-plate strides left %d, right %d\n", sum.n_clean_strides[0],
+             sum.n_clean_strides[1]);
+    printf("results: %s/ (summary.json, timeseries.csv, cycle.csv, events.csv, strides.csv, actuator.csv%s)\n",
+           outdir, sum.n_kinetics ? ", kinetics.csv" : "");
   }
   if (report && (sum.synthetic || sum.n_inputs == 1)) {
     char html[4096];

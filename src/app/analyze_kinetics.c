@@ -137,23 +137,27 @@ static gdStatus force_runs(const gdGrf* g, double* on, double* off, size_t cap, 
     }
     st = gd_capacity_contact_events(t, fy, n, CONTACT_N, up, cap, &nup, dn, cap, &ndn);
   }
-  /* pair each rise with the next fall; a contact open at either end of the
-   * record has no rise (or no fall) and is left out */
+  /* pair each rise with the next fall; a contact still open at the end of
+   * the record keeps its rise (a heel strike, off NaN); one open at the start
+   * keeps its fall (a toe-off, on NaN) */
   size_t j = 0;
-  for (size_t i = 0; st == GD_OK && i < nup; i++) {
+  if (st == GD_OK && ndn && (!nup || dn[0] < up[0])) {
+    on[*nrun] = NAN;
+    off[(*nrun)++] = dn[j++];
+  }
+  for (size_t i = 0; st == GD_OK && i < nup && *nrun < cap; i++) {
     while (j < ndn && dn[j] <= up[i]) j++;
-    if (j == ndn) break;
-    if (*nrun && up[i] - off[*nrun - 1] < GAP_S) {
-      off[*nrun - 1] = dn[j];
+    double fall = j < ndn ? dn[j] : NAN;
+    if (*nrun && isfinite(off[*nrun - 1]) && up[i] - off[*nrun - 1] < GAP_S) {
+      off[*nrun - 1] = fall;
       continue;
     }
     on[*nrun] = up[i];
-    off[*nrun] = dn[j];
-    (*nrun)++;
+    off[(*nrun)++] = fall;
   }
   size_t k = 0;
   for (size_t i = 0; i < *nrun; i++)
-    if (off[i] - on[i] >= MIN_CONTACT_S) on[k] = on[i], off[k] = off[i], k++;
+    if (!(off[i] - on[i] < MIN_CONTACT_S)) on[k] = on[i], off[k] = off[i], k++; /* open runs stay */
   *nrun = k;
   gdi_free(t);
   gdi_free(fy);
@@ -167,14 +171,15 @@ static int cmp_double(const void* a, const void* b) {
   return (x > y) - (x < y);
 }
 
-/* events = the force events f[nf] plus those of e[ne] not within
+/* events = the finite force events f[nf] plus those of e[ne] not within
  * SAME_EVENT_S of one, sorted; returns the count */
 static size_t merge_events(double* res, const double* f, size_t nf, const double* e, size_t ne) {
   size_t n = 0;
-  for (size_t i = 0; i < nf; i++) res[n++] = f[i];
+  for (size_t i = 0; i < nf; i++)
+    if (isfinite(f[i])) res[n++] = f[i];
   for (size_t i = 0; i < ne; i++) {
     int same = 0;
-    for (size_t k = 0; k < nf && !same; k++) same = fabs(e[i] - f[k]) < SAME_EVENT_S;
+    for (size_t k = 0; k < nf && !same; k++) same = isfinite(f[k]) && fabs(e[i] - f[k]) < SAME_EVENT_S;
     if (!same) res[n++] = e[i];
   }
   qsort(res, n, sizeof *res, cmp_double);
@@ -218,7 +223,7 @@ static gdStatus strides(gdiKinLeg* L, const gdiKinInput* in, int gside, const do
     gdiKinStride* s = &L->stride[L->nstride++];
     *s = (gdiKinStride){hs, to, next, 0, ""};
     long r = run_at(on, nrun, hs);
-    if (r < 0 || !isfinite(to) || fabs(off[r] - to) > 1e-3) why_not_clean(s->why, sizeof s->why, in, gside, hs, to);
+    if (r < 0 || !isfinite(to) || !(fabs(off[r] - to) <= 1e-3)) why_not_clean(s->why, sizeof s->why, in, gside, hs, to);
     else if (!L->present) snprintf(s->why, sizeof s->why, "no markers for the moments");
     else if (!(hs >= t_first && next <= t_last)) snprintf(s->why, sizeof s->why, "markers missing during the stride");
     else s->clean = 1;
@@ -327,7 +332,7 @@ gdStatus gdi_kin_leg(gdiKinLeg* L, const gdiKinInput* in, int side, double mass_
   }
   /* stance from the forces, merged with the events the file gave or the
    * kinematics detected */
-  size_t cap = (g ? g->n / 2 : 0) + 1;
+  size_t cap = (g ? g->n / 2 : 0) + 2;
   double* on = gdi_malloc(cap * sizeof *on);
   double* off = gdi_malloc(cap * sizeof *off);
   size_t nrun = 0;
