@@ -12,8 +12,14 @@
 #include "cli.h"
 #include "gaitdyn/gaitdyn.h"
 #include "gaitdyn/io/io.h"
+#include "gaitdyn/core/anthro.h"
 #include "gaitdyn/core/kinematics.h"
 #include "gaitdyn/core/model.h"
+#include "gaitdyn/io/c3d.h"
+#include "gaitdyn/io/c3d_grf.h"
+#include "gaitdyn/io/grf_read.h"
+#include "gaitdyn/io/grf_table.h"
+#include "gaitdyn/trial/kinetics.h"
 #include "gaitdyn/trial/trial.h"
 #include "model_args.h"
 
@@ -21,16 +27,28 @@
 #define RAD2DEG (180.0 / 3.14159265358979323846)
 
 static void help(FILE* f) {
-  fprintf(f,
+  fputs(
           "usage: gaitdyn inverse [model] IN -o OUT [--cutoff HZ] [--side l|r] [--format csv|sto]\n"
+          "       gaitdyn inverse --mass KG MARKERS [--grf FILE] -o OUT [--cutoff HZ] [--force-cutoff HZ]\n"
           "\n"
-          "Inverse dynamics of the thigh-shank leg over a whole trial (paper eq. 1.1-1.6,\n"
+          "Whole cycle, when the input carries ground reaction forces (a C3D file with force\n"
+          "plates, a GaitAnalysisToolKit table with FP<k>.ForX/ForY/MomZ columns, or --grf FILE):\n"
+          "the three-segment sagittal model (foot, shank, thigh; docs/kinetics.md), Newton-Euler\n"
+          "from the GRF and centre of pressure on the foot up to the moving hip, gives the net\n"
+          "internal hip flexion, knee flexion and ankle plantarflexion moments (N·m, N·m/kg)\n"
+          "and powers (W, W/kg) at every frame. Only the body mass is needed (--mass KG, or the\n"
+          "C3D's own): segment lengths come from the markers, mass fractions, centres of mass\n"
+          "and radii of gyration from Winter (2009) (--anthro deleva: de Leva 1996). Markers and\n"
+          "forces are low-passed with the same cut-off unless --force-cutoff says otherwise.\n"
+          "\n"
+          "Otherwise the two-link leg over a whole trial (paper eq. 1.1-1.6,\n"
           "corrected; docs/conventions.md): the angles are low-passed with a zero-lag\n"
           "Butterworth filter, differentiated twice, and D(θ)θ̈ + C(θ,θ̇)θ̇ + G(θ) = [T1 + τk, τk]\n"
           "gives the hip torque T1 and the knee torque τk (flexion +) at every sample.\n"
-          "The hip is fixed (swing phase); stance-phase torques need the ground reaction\n"
-          "force, which this two-link model does not take.\n"
-          "\n"
+          "Without ground reaction forces these are the torques of a free leg (swing).\n"
+          "\n",
+          f);
+  fprintf(f,
           "input IN:\n"
           "  CSV with a time column time_s (or time_ms) and either\n"
           "    thigh_angle_deg|_rad + shank_angle_deg|_rad   (thigh from the downward vertical,\n"
@@ -54,6 +72,13 @@ static void help(FILE* f) {
           "                        and the hip joint's offset in the pelvis frame (--hip-offset)\n"
           "  --hip-offset X Y      hip joint centre in the pelvis frame, m (default -0.0707 -0.0661,\n"
           "                        the unscaled gait2354 model; read yours from the .osim)\n"
+          "  --grf FILE            ground reaction forces for the marker file IN: OpenSim\n"
+          "                        ExternalLoads .xml, *_grf.mot/.sto, or a CSV of time_s,\n"
+          "                        <side>_grf_{x,y,z}_N, <side>_cop_{x,y,z}_m (docs/grf.md)\n"
+          "  --force-cutoff HZ     low-pass cut-off of the forces (default: the same as --cutoff,\n"
+          "                        Kristianslund et al. 2012; 0 = none)\n"
+          "  --contact-threshold N vertical force above which the foot is in contact (default 20)\n"
+          "  --no-grf              the two-link model even when the input has forces\n"
           "  --format csv|sto      output format (default: from OUT's extension, else csv);\n"
           "                        sto adds hip_flexion_<side>_moment and knee_angle_<side>_moment\n"
           "                        in OpenSim's signs (knee moment positive in extension)\n"
@@ -66,7 +91,13 @@ static void help(FILE* f) {
           "thigh, flexion +), knee_torque_Nm (flexion +, net torque beyond the damper),\n"
           "damper_torque_Nm, hip_acc_x_m_s2, hip_acc_y_m_s2 (0 for a fixed hip); metadata: model\n"
           "source and name, cut-off, hip motion, input file.\n"
+          "three-segment output columns: time_s, hip_flexion_moment_Nm, knee_flexion_moment_Nm,\n"
+          "ankle_plantarflexion_moment_Nm, the same _Nm_per_kg, hip/knee/ankle _power_W and\n"
+          "_power_W_per_kg, hip_flexion_deg, knee_flexion_deg, ankle_plantarflexion_deg,\n"
+          "grf_x_N, grf_y_N (force on the foot, forward and up), cop_x_m, contact (1 = foot\n"
+          "loaded); metadata: GRF source, markers, segment lengths, both cut-offs, body mass.\n"
           "\n"
+          "example: gaitdyn inverse --mass 77 rawdata.txt -o out.csv          (GTK markers + FP2)\n"
           "example: gaitdyn inverse --mass 72.6 --height 1.80 subject01_walk1_ik.mot --side l \\\n"
           "           --cutoff 6 -o torques.csv\n",
           gd_cli_model_help);
@@ -269,15 +300,295 @@ static gdStatus make_output(gdTable** out, const gdTrial* r, int sto, char side)
   return GD_OK;
 }
 
+/* ------------------------------------------------------------------------ */
+/* whole cycle: markers + ground reaction forces (three-segment model) */
+
+/* what the three-segment path needs from the command line */
+typedef struct kin_args {
+  double mass;          /* kg, NaN = not given */
+  int mass_only;        /* --mass was given without --height (taken out of argv) */
+  gdAnthroTable table;  /* --anthro */
+  gdSex sex;            /* --sex */
+  const char* grf;      /* --grf FILE */
+  double force_cutoff;  /* --force-cutoff HZ, < 0 = the markers' */
+  double threshold;     /* --contact-threshold N */
+  int no_grf;           /* --no-grf: the two-link model even when forces exist */
+} kin_args;
+
+/* the subject options the model parser also reads: the body mass (taken out
+ * when --height is absent: the three-segment model needs the mass only),
+ * --anthro and --sex (left in place) */
+static int peek_subject(int* argc, char** argv, kin_args* k) {
+  int height = 0, at = -1, w = 0;
+  for (int i = 1; i < *argc; i++) {
+    const int i0 = i;
+    const char* v;
+    if ((v = gd_args_value(*argc, argv, &i, "--mass", NULL))) {
+      if (!gd_args_real(v, 0, INFINITY, GD_ARGS_OPEN_LO, &k->mass))
+        return gd_args_usage(CMD ": --mass: '%s' is not a positive number (kg)\n", v);
+      at = i0, w = i - i0 + 1;
+    } else if (gd_args_value(*argc, argv, &i, "--height", NULL)) {
+      height = 1;
+    } else if ((v = gd_args_value(*argc, argv, &i, "--anthro", NULL))) {
+      k->table = !strcmp(v, "deleva") ? GD_ANTHRO_DELEVA1996 : GD_ANTHRO_WINTER2009;
+    } else if ((v = gd_args_value(*argc, argv, &i, "--sex", NULL))) {
+      k->sex = !strcmp(v, "f") ? GD_SEX_FEMALE : GD_SEX_MALE;
+    }
+  }
+  if (at >= 0 && !height) {
+    k->mass_only = 1;
+    for (int i = at; i + w <= *argc; i++) argv[i] = argv[i + w];
+    *argc -= w;
+  }
+  return 0;
+}
+
+/* the markers of a file: C3D points (the file kept open for its plates),
+ * .trc, or a CSV/text table whose gaps are NaN */
+static gdStatus read_markers(const char* path, gdTable** t, gdC3d** c3d, char* err, size_t err_sz) {
+  const gdFormat f = gd_io_format_from_path(path);
+  *t = NULL;
+  *c3d = NULL;
+  if (f == GD_FORMAT_C3D) {
+    gdStatus s = gd_c3d_open(c3d, path, err, err_sz);
+    return s != GD_OK ? s : gd_c3d_points_table(*c3d, 0, t, err, err_sz);
+  }
+  if (f == GD_FORMAT_TRC) return gd_trc_read(path, t, err, err_sz);
+  gdCsvOptions o = gd_csv_default_options;
+  o.empty = GD_CSV_EMPTY_NAN;
+  o.allow_nonfinite = 1;
+  return gd_csv_read(path, &o, t, err, err_sz);
+}
+
+/* the GRF of the leg: --grf FILE, the C3D's plates, or the table's GTK FP
+ * columns. 1: found (g filled, *what describes it), 0: the input carries no
+ * force, -1: an error was printed */
+static int leg_grf(const kin_args* k, const char* in_path, const gdTable* t, gdC3d* c3d, char side, gdGrf* g,
+                   double* c3d_mass, char* what, size_t what_sz) {
+  char err[1024] = "";
+  const int foot = side == 'l' ? GD_GRF_LEFT : GD_GRF_RIGHT;
+  memset(g, 0, sizeof *g);
+  if (k->grf) {
+    gdGrf feet[2];
+    gdGrfOptions o = gd_grf_default_options;
+    o.threshold_N = k->threshold;
+    if (gd_grf_read(k->grf, &o, feet, err, sizeof err) != GD_OK) {
+      fprintf(stderr, CMD ": %s\n", err);
+      return -1;
+    }
+    *g = feet[foot];
+    gd_grf_free(&feet[1 - foot]);
+    if (!g->n) {
+      fprintf(stderr, CMD ": %s: no force for the %s foot\n", k->grf, side == 'l' ? "left" : "right");
+      return -1;
+    }
+    snprintf(what, what_sz, "%s (%s)", k->grf, g->source);
+    return 1;
+  }
+  if (c3d) {
+    gdC3dGrf cg;
+    gdC3dGrfOptions o = gd_c3d_grf_default_options;
+    o.threshold_N = k->threshold;
+    gdStatus s = gd_c3d_grf(c3d, &o, &cg, err, sizeof err);
+    if (s == GD_ERR_NODATA) return 0; /* no plates: markers only */
+    if (s != GD_OK) {
+      fprintf(stderr, CMD ": %s\n", err);
+      return -1;
+    }
+    int clean = 0;
+    for (size_t i = 0; i < cg.ncontacts; i++) {
+      const gdC3dContact* c = &cg.contacts[i];
+      if (c->status == GD_CONTACT_CLEAN && c->side == foot) clean++;
+      else if (c->side == foot || c->side < 0)
+        fprintf(stderr, CMD ": warning: %s: plate %d, %.3f-%.3f s: not used (%s%s%s)\n", in_path, c->plate + 1,
+                c->t_start, c->t_end, gd_c3d_contact_status_str(c->status), c->reason[0] ? ": " : "", c->reason);
+    }
+    *g = cg.foot[foot];
+    memset(&cg.foot[foot], 0, sizeof cg.foot[foot]);
+    *c3d_mass = cg.body_mass_kg;
+    snprintf(what, what_sz, "%s: %d clean plate contact%s of the %s foot", in_path, clean, clean == 1 ? "" : "s",
+             side == 'l' ? "left" : "right");
+    gd_c3d_grf_free(&cg);
+    return 1;
+  }
+  if (gd_grf_gtk_plates(t, NULL, 0) == 0) return 0;
+  if (gd_grf_from_gtk(g, t, 0, k->threshold, err, sizeof err) != GD_OK) {
+    fprintf(stderr, CMD ": %s\n", err);
+    return -1;
+  }
+  snprintf(what, what_sz, "%s: %s columns (moment about the lab origin)", in_path, g->source);
+  return 1;
+}
+
+/* the output table of the three-segment result: the valid stretch */
+static gdStatus kinetics_table(gdTable** out, const gdKinetics* r) {
+  static const char* const J[3] = {"ankle_plantarflexion", "knee_flexion", "hip_flexion"};
+  static const int order[3] = {GD_HIP_FLEXION, GD_KNEE_FLEXION, GD_ANKLE_PLANTARFLEXION};
+  static const char* const per[5] = {"_moment_Nm", "_moment_Nm_per_kg", "_power_W", "_power_W_per_kg", "_deg"};
+  gdTable* t = NULL;
+  gdStatus s = gd_table_create(&t);
+  if (s != GD_OK) return s;
+  s = gd_table_add_column(t, "time_s", NULL);
+  for (int q = 0; q < 5 && s == GD_OK; q++)
+    for (int j = 0; j < 3 && s == GD_OK; j++) {
+      char nm[64];
+      snprintf(nm, sizeof nm, "%s%s", J[order[j]], per[q]);
+      s = gd_table_add_column(t, nm, NULL);
+    }
+  static const char* const tail[4] = {"grf_x_N", "grf_y_N", "cop_x_m", "contact"};
+  for (int q = 0; q < 4 && s == GD_OK; q++) s = gd_table_add_column(t, tail[q], NULL);
+  double v[1 + 15 + 4];
+  for (size_t i = r->first; s == GD_OK && i <= r->last; i++) {
+    size_t c = 0;
+    v[c++] = r->time[i];
+    const double* const* arr[4] = {(const double* const*)r->moment_Nm, (const double* const*)r->moment_Nm_per_kg,
+                                   (const double* const*)r->power_W, (const double* const*)r->power_W_per_kg};
+    for (int q = 0; q < 4; q++)
+      for (int j = 0; j < 3; j++) v[c++] = arr[q][order[j]][i];
+    for (int j = 0; j < 3; j++) v[c++] = r->angle_rad[order[j]][i] * RAD2DEG;
+    v[c++] = r->grf_N[2 * i];
+    v[c++] = r->grf_N[2 * i + 1];
+    v[c++] = r->cop_m[2 * i];
+    v[c++] = r->contact[i];
+    s = gd_table_append_row(t, v, 0);
+  }
+  if (s != GD_OK) {
+    gd_table_free(t);
+    return s;
+  }
+  *out = t;
+  return GD_OK;
+}
+
+/* the three-segment model over the whole trial, written to out_path */
+static int inverse_kinetics(const kin_args* k, const char* in_path, const char* out_path, const gdTable* t,
+                            const gdGrf* g, const char* grf_what, double mass, double cutoff, char side, int sto) {
+  gdKineticsSettings s = gd_kinetics_default_settings;
+  s.markers.side = side == 'l' ? GD_MARKERS_LEFT : GD_MARKERS_RIGHT;
+  s.body_mass = mass;
+  s.table = k->table;
+  s.sex = k->sex;
+  s.cutoff_hz = cutoff;
+  s.force_cutoff_hz = k->force_cutoff;
+  s.contact_threshold_N = k->threshold;
+  gdKinetics r;
+  char err[1024] = "";
+  if (gd_kinetics_compute(&r, t, g, &s, err, sizeof err) != GD_OK) {
+    fprintf(stderr, CMD ": %s\n", err);
+    return GD_EXIT_FAIL;
+  }
+  const size_t used = r.last + 1 - r.first;
+  if (used < r.n)
+    fprintf(stderr, CMD ": warning: %s: markers missing outside %.4f-%.4f s: %zu of %zu frames used\n", in_path,
+            r.time[r.first], r.time[r.last], used, r.n);
+  gdTable* out = NULL;
+  if (kinetics_table(&out, &r) != GD_OK) {
+    fprintf(stderr, CMD ": out of memory\n");
+    gd_kinetics_free(&r);
+    return GD_EXIT_FAIL;
+  }
+  char buf[512];
+  gd_table_set_meta(out, "generator", "gaitdyn " GD_VERSION_STRING " inverse");
+  gd_table_set_meta(out, "input", in_path);
+  gd_table_set_meta(out, "grf", grf_what);
+  snprintf(buf, sizeof buf,
+           "three-segment sagittal (foot, shank, thigh), %s, %g kg, lengths from the markers: thigh %.4f m, "
+           "shank %.4f m, foot %.4f m",
+           gd_anthro_table_name(s.table), mass, r.seg[GD_NE_THIGH].length, r.seg[GD_NE_SHANK].length,
+           r.seg[GD_NE_FOOT].length);
+  gd_table_set_meta(out, "model", buf);
+  snprintf(buf, sizeof buf, "hip %s, knee %s, ankle %s, heel %s, toe %s (%s leg)", r.hip_name, r.knee_name,
+           r.ankle_name, r.heel_name, r.toe_name, side == 'l' ? "left" : "right");
+  gd_table_set_meta(out, "markers", buf);
+  snprintf(buf, sizeof buf, "%g", r.cutoff_hz);
+  gd_table_set_meta(out, "cutoff_Hz", buf);
+  snprintf(buf, sizeof buf, "%g", r.force_cutoff_hz);
+  gd_table_set_meta(out, "force_cutoff_Hz", buf);
+  snprintf(buf, sizeof buf, "%g", s.contact_threshold_N);
+  gd_table_set_meta(out, "contact_threshold_N", buf);
+  snprintf(buf, sizeof buf, "%g", mass);
+  gd_table_set_meta(out, "body_mass_kg", buf);
+  gd_table_set_meta(out, "conventions",
+                    "net internal moments, hip flexion, knee flexion, ankle plantarflexion + ; power = moment x "
+                    "joint angular velocity; GRF on the foot and COP along the walking direction (x) and up (y) "
+                    "in the lab; contact 1 where the vertical GRF exceeds the threshold (docs/kinetics.md)");
+  gdWriteOptions wo = gd_write_default_options;
+  wo.name = "gaitdyn inverse dynamics (three-segment)";
+  wo.in_degrees = 1;
+  gdStatus st = sto ? gd_opensim_write(out, out_path, &wo, err, sizeof err)
+                    : gd_csv_write(out, out_path, &wo, err, sizeof err);
+  gd_table_free(out);
+  int rc = GD_EXIT_OK;
+  if (st != GD_OK) {
+    fprintf(stderr, CMD ": %s\n", err);
+    rc = GD_EXIT_FAIL;
+  } else if (strcmp(out_path, "-")) {
+    size_t nc = 0;
+    double pk[3] = {0, 0, 0};
+    for (size_t i = r.first; i <= r.last; i++) {
+      nc += r.contact[i];
+      for (int j = 0; j < 3; j++)
+        if (fabs(r.moment_Nm_per_kg[j][i]) > fabs(pk[j])) pk[j] = r.moment_Nm_per_kg[j][i];
+    }
+    printf(CMD ": %zu frames at %.4g Hz (%zu in contact), three-segment model, cut-off %g Hz (forces %g Hz): "
+           "peak hip %.3g, knee %.3g, ankle %.3g N·m/kg -> %s\n",
+           used, r.rate_hz, nc, r.cutoff_hz, r.force_cutoff_hz, pk[GD_HIP_FLEXION], pk[GD_KNEE_FLEXION],
+           pk[GD_ANKLE_PLANTARFLEXION], out_path);
+  }
+  gd_kinetics_free(&r);
+  return rc;
+}
+
+/* the three-segment path when the input carries forces (or --grf is given):
+ * its exit code, or -1 when the input has no force (the two-link path) */
+static int try_kinetics(const kin_args* k, const char* in_path, const char* out_path, double cutoff, char side,
+                        int sto) {
+  char err[1024] = "", what[512] = "";
+  gdTable* t = NULL;
+  gdC3d* c3d = NULL;
+  gdGrf g;
+  memset(&g, 0, sizeof g);
+  gdStatus s = read_markers(in_path, &t, &c3d, err, sizeof err);
+  if (s != GD_OK) {
+    gd_c3d_close(c3d);
+    if (!k->grf) return -1; /* the two-link path reads and reports it */
+    fprintf(stderr, CMD ": %s\n", err);
+    return GD_EXIT_FAIL;
+  }
+  double c3d_mass = NAN;
+  int rc = leg_grf(k, in_path, t, c3d, side, &g, &c3d_mass, what, sizeof what);
+  gd_c3d_close(c3d);
+  if (rc <= 0) {
+    gd_table_free(t);
+    return rc < 0 ? GD_EXIT_FAIL : -1;
+  }
+  double mass = isfinite(k->mass) ? k->mass : c3d_mass;
+  if (!isfinite(mass)) {
+    fprintf(stderr,
+            CMD ": %s carries ground reaction forces (%s): the three-segment model needs the body mass "
+                "(--mass KG)\n",
+            in_path, what);
+    rc = GD_EXIT_USAGE;
+  } else {
+    rc = inverse_kinetics(k, in_path, out_path, t, &g, what, mass, cutoff, side, sto);
+  }
+  gd_grf_free(&g);
+  gd_table_free(t);
+  return rc;
+}
+
 int gd_cmd_inverse(int argc, char** argv) {
   for (int i = 1; i < argc; i++)
     if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
       help(stdout);
       return GD_EXIT_OK;
     }
-  /* the model options first, then ours */
+  /* the subject's mass for the three-segment model, the model options, then ours */
+  kin_args kin = {NAN, 0, GD_ANTHRO_WINTER2009, GD_SEX_MALE, NULL, -1.0, 20.0, 0};
+  int rc = peek_subject(&argc, argv, &kin);
+  if (rc) return rc;
   gdModel model;
-  int rc = gd_cli_model_parse(&argc, argv, "inverse", &model);
+  rc = gd_cli_model_parse(&argc, argv, "inverse", &model);
   if (rc) return rc;
   const char *in_path = NULL, *out_path = NULL, *format = NULL;
   double cutoff = gd_trial_default_settings.cutoff_hz;
@@ -302,6 +613,19 @@ int gd_cmd_inverse(int argc, char** argv) {
         return GD_EXIT_USAGE;
       }
       side = v[0];
+    } else if (!strcmp(a, "--grf")) {
+      if (!has) goto missing;
+      kin.grf = argv[++i];
+    } else if (!strcmp(a, "--force-cutoff")) {
+      if (!has) goto missing;
+      if (!gd_args_real(argv[++i], 0, INFINITY, GD_ARGS_CLOSED, &kin.force_cutoff))
+        return gd_args_usage(CMD ": --force-cutoff: '%s' is not a cut-off frequency >= 0 Hz\n", argv[i]);
+    } else if (!strcmp(a, "--contact-threshold")) {
+      if (!has) goto missing;
+      if (!gd_args_real(argv[++i], 0, INFINITY, GD_ARGS_OPEN_LO, &kin.threshold))
+        return gd_args_usage(CMD ": --contact-threshold: '%s' is not a force > 0 N\n", argv[i]);
+    } else if (!strcmp(a, "--no-grf")) {
+      kin.no_grf = 1;
     } else if (!strcmp(a, "--moving-hip")) {
       moving = 1;
     } else if (!strcmp(a, "--hip-offset")) {
@@ -339,6 +663,24 @@ int gd_cmd_inverse(int argc, char** argv) {
   }
   int sto = format ? strcmp(format, "csv") != 0
                    : gd_io_format_from_path(out_path) == GD_FORMAT_MOT;
+
+  /* ground reaction forces (--grf, C3D plates, GTK FP columns): the
+   * three-segment model over the whole cycle */
+  const int mot_in = gd_io_format_from_path(in_path) == GD_FORMAT_MOT;
+  if (kin.grf && (kin.no_grf || mot_in)) {
+    fprintf(stderr, CMD ": --grf %s: %s\n", kin.grf,
+            kin.no_grf ? "conflicts with --no-grf" : "needs a marker file (.c3d, .trc, or a CSV/text table of markers)");
+    return GD_EXIT_USAGE;
+  }
+  if (!kin.no_grf && !mot_in && !moving) {
+    rc = try_kinetics(&kin, in_path, out_path, cutoff, side, sto);
+    if (rc >= 0) return rc;
+  }
+  if (kin.mass_only) {
+    fprintf(stderr, CMD ": --mass and --height go together (body mass kg, height m) for the two-link model; "
+                    "--mass alone is for inputs with ground reaction forces\n");
+    return GD_EXIT_USAGE;
+  }
 
   /* read the input */
   char err[1024] = "";
