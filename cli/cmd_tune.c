@@ -38,8 +38,9 @@ static void help(FILE* f) {
           "TARGET: kinematics of the sound leg: .c3d/.trc markers (C3D events used), OpenSim\n"
           ".mot/.sto (hip_flexion_r, knee_angle_r, pelvis_tilt), CSV with thigh_angle +\n"
           "shank_angle, hip_flexion + knee_flexion, markers, or a trajectory of gaitdyn swing\n"
-          "(one swing). Swings: --to/--hs, else the file's events, else found from the ankle's\n"
-          "most backward (toe-off) and most forward (heel strike) positions.\n"
+          "(one swing). Swings: --to/--hs, else the file's events, else found from the toe's most\n"
+          "backward (toe-off) and the heel's most forward (heel strike) positions relative to the\n"
+          "hip (markers), else the ankle's.\n"
           "\n"
           "options:\n"
           "  --side r|l               leg of TARGET (default r)\n"
@@ -157,8 +158,14 @@ static size_t swings_of(const tuneArgs* a, const gdTuneTarget* t, const gdTrial*
     to[0] = tr->time[0], hs[0] = tr->time[tr->n - 1];
     return 1;
   }
-  *how = "the ankle's path";
   size_t n = 0;
+  const double thr = 0.15 * (m->thigh.length + m->shank.length);
+  if (t->nfoot) {
+    *how = "the toe and heel markers";
+    gd_tune_find_swings_feet(t->foot_time, t->toe_x, t->heel_x, t->nfoot, thr, to, hs, MAXSW, &n);
+    if (n) return n;
+  }
+  *how = "the ankle's path";
   gd_tune_find_swings(tr, m, to, hs, MAXSW, &n);
   return n;
 }

@@ -320,6 +320,23 @@ static void test_gtk_swings(void) {
     GD_CHECK(fabs(best_to) < 0.1);
     GD_CHECK(fabs(best_hs) < 0.1);
   }
+  /* the feet (Zeni et al. 2008): RMT5 most backward, RHEE most forward relative to RGTRO */
+  GD_CHECK(t.nfoot == raw->nrows);
+  size_t nf = 0;
+  GD_CHECK_EQ_INT(gd_tune_find_swings_feet(t.foot_time, t.toe_x, t.heel_x, t.nfoot, 0.13, to, hs, 8,
+                                           &nf), GD_OK);
+  GD_CHECK(nf >= 2);
+  for (size_t i = 0; ft && fy && i < nf; i++) {
+    double best_to = INFINITY, best_hs = INFINITY;
+    for (size_t k = 1; k < raw->nrows; k++) {
+      if (fy[k - 1] >= 50 && fy[k] < 50 && fabs(ft[k] - to[i]) < fabs(best_to)) best_to = ft[k] - to[i];
+      if (fy[k - 1] < 50 && fy[k] >= 50 && fabs(ft[k] - hs[i]) < fabs(best_hs)) best_hs = ft[k] - hs[i];
+    }
+    printf("GTK swing %zu from the feet: %.2f..%.2f s; force plate toe-off %+.3f s, heel strike "
+           "%+.3f s from them\n", i + 1, to[i], hs[i], best_to, best_hs);
+    GD_CHECK(fabs(best_to) <= 0.0101);
+    GD_CHECK(fabs(best_hs) < 0.1);
+  }
   gd_table_free(raw);
   gd_trial_free(&tr);
   gd_tune_target_free(&t);

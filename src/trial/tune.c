@@ -377,40 +377,66 @@ size_t gd_tune_pair_events(const double* to, size_t nto, const double* hs, size_
   return k;
 }
 
+/* times of the minima of sign·x that stand out by thr against the values
+ * on both sides (so neither end counts), NaN skipped */
+static size_t extremes(const double* t, const double* x, size_t n, double thr, double sign,
+                       double* out, size_t cap) {
+  size_t k = 0, ibest = 0;
+  int look_min = 1;
+  double best = INFINITY, pre = -INFINITY, runmax = -INFINITY, hmax = -INFINITY;
+  for (size_t i = 0; i < n; i++) {
+    if (!isfinite(x[i])) continue;
+    const double v = sign * x[i];
+    if (look_min) {
+      /* pre: the highest value before the candidate minimum */
+      if (v < best) best = v, ibest = i, pre = runmax;
+      runmax = fmax(runmax, v);
+      if (v > best + thr) {
+        if (pre >= best + thr && k < cap) out[k++] = t[ibest];
+        look_min = 0, hmax = v;
+      }
+    } else {
+      hmax = fmax(hmax, v);
+      if (v < hmax - thr) look_min = 1, best = v, ibest = i, pre = runmax = hmax;
+    }
+  }
+  return k;
+}
+
+/* toe-offs and heel strikes paired, kept when 0.2 to 1.2 s apart */
+static size_t pair_swings(const double* to, size_t nto, const double* hs, size_t nhs,
+                          double* pto, double* phs, size_t cap) {
+  const size_t np = gd_tune_pair_events(to, nto, hs, nhs, pto, phs, cap);
+  size_t k = 0;
+  for (size_t i = 0; i < np; i++)
+    if (phs[i] - pto[i] >= 0.2 && phs[i] - pto[i] <= 1.2) pto[k] = pto[i], phs[k] = phs[i], k++;
+  return k;
+}
+
+#define MAX_EVENTS 256
+
+gdStatus gd_tune_find_swings_feet(const double* time, const double* toe_x, const double* heel_x,
+                                  size_t n, double thr, double* to, double* hs, size_t cap,
+                                  size_t* nsw) {
+  if (!time || !toe_x || !heel_x || !nsw || (cap && (!to || !hs)) || !(thr > 0)) return GD_ERR_ARG;
+  double eto[MAX_EVENTS], ehs[MAX_EVENTS];
+  const size_t nto = extremes(time, toe_x, n, thr, 1.0, eto, MAX_EVENTS);
+  const size_t nhs = extremes(time, heel_x, n, thr, -1.0, ehs, MAX_EVENTS);
+  *nsw = pair_swings(eto, nto, ehs, nhs, to, hs, cap);
+  return GD_OK;
+}
+
 gdStatus gd_tune_find_swings(const gdTrial* tr, const gdModel* m, double* to, double* hs,
                              size_t cap, size_t* n) {
   if (!tr || !m || !n || (cap && (!to || !hs))) return GD_ERR_ARG;
   *n = 0;
   if (tr->n < 5) return GD_ERR_NODATA;
-  const double lt = m->thigh.length, ls = m->shank.length, thr = 0.15 * (lt + ls);
-  /* alternating extremes of x with hysteresis thr */
-  size_t imin = 0, imax = 0, last_min = (size_t)-1;
-  int looking_max = -1; /* -1: either; 1: a maximum; 0: a minimum */
-  for (size_t i = 0; i < tr->n; i++) {
-    const double x = lt * sin(tr->qt[i]) - ls * sin(tr->qs[i]);
-    const double xmin = lt * sin(tr->qt[imin]) - ls * sin(tr->qs[imin]);
-    const double xmax = lt * sin(tr->qt[imax]) - ls * sin(tr->qs[imax]);
-    if (x < xmin) imin = i;
-    if (x > xmax) imax = i;
-    if (looking_max != 1 && x > xmin + thr) {
-      /* the minimum at imin is confirmed: a toe-off unless it is the first sample */
-      last_min = imin > 0 ? imin : (size_t)-1;
-      looking_max = 1;
-      imax = i;
-    } else if (looking_max != 0 && x < xmax - thr) {
-      /* the maximum at imax is confirmed: a heel strike after a toe-off */
-      if (last_min != (size_t)-1 && looking_max == 1 && *n < cap) {
-        const double d = tr->time[imax] - tr->time[last_min];
-        if (d >= 0.2 && d <= 1.2) {
-          to[*n] = tr->time[last_min];
-          hs[*n] = tr->time[imax];
-          (*n)++;
-        }
-      }
-      last_min = (size_t)-1;
-      looking_max = 0;
-      imin = i;
-    }
-  }
-  return GD_OK;
+  const double lt = m->thigh.length, ls = m->shank.length;
+  double* x = gdi_malloc(tr->n * sizeof *x);
+  if (!x) return GD_ERR_NOMEM;
+  for (size_t i = 0; i < tr->n; i++) x[i] = lt * sin(tr->qt[i]) - ls * sin(tr->qs[i]);
+  const gdStatus st = gd_tune_find_swings_feet(tr->time, x, x, tr->n, 0.15 * (lt + ls), to, hs,
+                                               cap, n);
+  gdi_free(x);
+  return st;
 }

@@ -20,6 +20,9 @@ void gd_tune_target_free(gdTuneTarget* t) {
   gdi_free(t->shank);
   gdi_free(t->to);
   gdi_free(t->hs);
+  gdi_free(t->foot_time);
+  gdi_free(t->toe_x);
+  gdi_free(t->heel_x);
   memset(t, 0, sizeof *t);
 }
 
@@ -29,6 +32,36 @@ static gdStatus alloc_target(gdTuneTarget* t, size_t n) {
   t->thigh = gdi_malloc((n ? n : 1) * sizeof(double));
   t->shank = gdi_malloc((n ? n : 1) * sizeof(double));
   return t->time && t->thigh && t->shank ? GD_OK : GD_ERR_NOMEM;
+}
+
+/* the heel and toe forward of the hip, when the file has them (the markers
+ * found as gd_markers_angles finds the hip; gd_markers_points) */
+static gdStatus read_feet(gdTuneTarget* t, const char* path, const gdMarkerSettings* ms) {
+  gdCsvOptions o = gd_csv_default_options;
+  o.empty = GD_CSV_EMPTY_NAN;
+  o.allow_nonfinite = 1;
+  gdTable* tb = NULL;
+  gdMarkerPoints pt;
+  memset(&pt, 0, sizeof pt);
+  gdStatus st = gd_io_read(path, GD_FORMAT_AUTO, &o, &tb, NULL, 0);
+  if (st == GD_OK) st = gd_markers_points(tb, ms, NULL, NULL, &pt, NULL, 0);
+  gd_table_free(tb);
+  if (st != GD_OK) return st == GD_ERR_NOMEM ? st : GD_OK; /* no feet: the ankle rule */
+  t->foot_time = gdi_malloc(pt.n * sizeof(double));
+  t->toe_x = gdi_malloc(pt.n * sizeof(double));
+  t->heel_x = gdi_malloc(pt.n * sizeof(double));
+  if (t->foot_time && t->toe_x && t->heel_x) {
+    t->nfoot = pt.n;
+    for (size_t i = 0; i < pt.n; i++) {
+      t->foot_time[i] = pt.time[i];
+      t->toe_x[i] = pt.p[GD_POINT_TOE][2 * i] - pt.p[GD_POINT_HIP][2 * i];
+      t->heel_x[i] = pt.p[GD_POINT_HEEL][2 * i] - pt.p[GD_POINT_HIP][2 * i];
+    }
+  } else {
+    st = GD_ERR_NOMEM;
+  }
+  gd_markers_points_free(&pt);
+  return st;
 }
 
 /* markers (C3D, .trc, CSV of markers) and, for a C3D, its events */
@@ -51,6 +84,7 @@ static gdStatus read_markers(gdTuneTarget* t, const char* path, int side, char* 
     snprintf(t->source, sizeof t->source, "markers %s", used ? used : "");
   }
   gd_table_free(a);
+  if (st == GD_OK) st = read_feet(t, path, &ms);
   if (st != GD_OK || gd_io_format_from_path(path) != GD_FORMAT_C3D) return st;
   gdC3d* c = NULL;
   GD_TRY(gd_c3d_open(&c, path, err, err_sz));

@@ -168,6 +168,15 @@ GD_API gdStatus gd_tune_identify(const gdModel* m, const gdTuneSwing* sw, size_t
 GD_API gdStatus gd_tune_find_swings(const gdTrial* tr, const gdModel* m, double* to, double* hs,
                                     size_t cap, size_t* n);
 
+/* Swings from the feet (Zeni et al. 2008): toe-offs where the toe marker is
+ * most backward relative to the hip, heel strikes where the heel marker is
+ * most forward, toe_x and heel_x (m, forward of the hip, NaN where missing)
+ * at time[n]; extremes by at least thr (m) against their neighbours, not at
+ * the ends, paired as gd_tune_pair_events and kept when 0.2 to 1.2 s apart. */
+GD_API gdStatus gd_tune_find_swings_feet(const double* time, const double* toe_x,
+                                         const double* heel_x, size_t n, double thr, double* to,
+                                         double* hs, size_t cap, size_t* nsw);
+
 /* Pair toe-offs with heel strikes (both sorted): each toe-off with the
  * first heel strike after it and before the next toe-off. Writes up to cap
  * pairs. */
@@ -184,11 +193,16 @@ typedef struct gdTuneTarget {
   double* to;            /* s, toe-offs ("Foot Off") of the C3D file's events for the side */
   double* hs;            /* s, heel strikes ("Foot Strike") */
   int whole;             /* 1: the file is one swing (a trajectory of gaitdyn swing) */
+  size_t nfoot;          /* samples of the foot markers (0: the file has no heel and toe) */
+  double* foot_time;     /* s */
+  double* toe_x;         /* m, toe marker forward of the hip (NaN where missing) */
+  double* heel_x;        /* m, heel marker forward of the hip */
   char source[160];      /* what was read: "markers RHJC/RKJC/RAJC", "hip_flexion_r ..." */
 } gdTuneTarget;
 
 /* Read one leg (side 0 right, 1 left) of a kinematics file:
- *   .c3d / .trc                markers (gd_markers_read_angles), C3D events
+ *   .c3d / .trc                markers (gd_markers_read_angles), C3D events, and the
+ *                              heel and toe markers when there are (gd_markers_points)
  *   .mot / .sto                hip_flexion_<r|l>, knee_angle_<r|l>, pelvis_tilt (OpenSim)
  *   .csv / .txt                [right_|left_]thigh_angle + shank_angle, hip_flexion +
  *                              knee_flexion, thigh_angle + knee_flexion (a trajectory of
