@@ -39,6 +39,8 @@ add_dependencies(bench bench_control_float)
 gd_add_bench(bench_spatial)
 gd_add_bench(bench_csv_read)
 gd_add_bench(bench_kinetics)
+gd_add_bench(bench_analyze LIBS gaitdyn_report_static)
+target_compile_definitions(bench_analyze PRIVATE GD_SHARED_DATA_DIR="${GD_SHARED_DATA_DIR}")
 # exact instructions per controller step under callgrind (needs valgrind)
 add_custom_target(bench_control_callgrind
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/callgrind_control.sh $<TARGET_FILE:bench_control>
