@@ -17,6 +17,7 @@
 
 #include "bench_clock.h"
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/io/io.h"
 #include "io/io_internal.h"
 

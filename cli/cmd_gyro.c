@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "gaitdyn/gyro/events.h"
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/imu.h"
 #include "gaitdyn/io/io.h"
 #include "gaitdyn/gyro/spatial.h"

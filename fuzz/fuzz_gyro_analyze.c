@@ -39,6 +39,7 @@
 #include "gaitdyn/core/events_stream.h"
 #include "gaitdyn/gyro/events.h"
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/spatial.h"
 #include "gaitdyn/gyro/zupt.h"
 #include "gaitdyn/gyro/synth.h"

@@ -20,6 +20,7 @@
 
 #include "fuzz_common.h"
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 
 static char gd_fuzz_dir[1024];
 static char gd_fuzz_last[2048];

@@ -4,6 +4,7 @@
  * file and leaves the recording empty; a recording keeps its invariants,
  * reads the same again through gd_gait_read and is found by the header probe
  * gd_gait_csv_has_gyro. */
+#include "gaitdyn/gyro/gait_read.h"
 #include "fuzz_gyro_common.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

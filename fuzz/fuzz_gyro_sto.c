@@ -5,6 +5,7 @@
  * (fuzz_gyro_common.h): <base>_angular_velocity.sto, or
  * <base>_linear_accelerations.sto, which a Vec3 file must be refused for.
  * Properties as for the CSV target, the probe being gd_gait_sto_has_gyro. */
+#include "gaitdyn/gyro/gait_read.h"
 #include "fuzz_gyro_common.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

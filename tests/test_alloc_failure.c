@@ -12,6 +12,7 @@
 #include "gaitdyn/trial/capacity.h"
 #include "gaitdyn/gyro/filter_zerolag.h"
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/io/io.h"
 #include "gaitdyn/core/model.h"
 #include "gaitdyn/core/preset.h"

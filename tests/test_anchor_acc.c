@@ -24,6 +24,7 @@
 
 #include "gaitdyn/gyro/anchor.h"
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/imu.h"
 #include "gaitdyn/gyro/spatial.h"
 #include "gaitdyn/gyro/synth.h"

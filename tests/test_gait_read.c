@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/spatial.h"
 #include "gaitdyn/gyro/synth.h"
 #include "test.h"

@@ -32,6 +32,7 @@
 #include "gaitdyn/gyro/events.h"
 #include "gaitdyn/gyro/temporal.h"
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/virtual_imu.h"
 #include "gaitdyn/gyro/synth.h"
 #include "gaitdyn/gyro/spatial.h"

@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/imu.h"
 #include "gaitdyn/io/io.h"
 #include "core/internal.h"

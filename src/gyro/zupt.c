@@ -2,6 +2,7 @@
 /* gaitdyn: foot-IMU stride length by zero-velocity-update strapdown
  * integration (include/gaitdyn/gyro/zupt.h). */
 #include "gaitdyn/gyro/zupt.h"
+#include "gaitdyn/gyro/gait_read.h"
 
 #include <math.h>
 #include <string.h>

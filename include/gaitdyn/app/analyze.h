@@ -44,6 +44,7 @@
 #include "gaitdyn/core/mvt.h"
 #include "gaitdyn/trial/trial.h"
 #include "gaitdyn/core/types.h"
+#include "gaitdyn/gyro/gait_read.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -23,6 +23,7 @@
 
 #include "gaitdyn/gyro/events.h"
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/spatial.h"
 #include "gaitdyn/core/types.h"
 

@@ -42,7 +42,7 @@
 
 #include <stddef.h>
 
-#include "gaitdyn/io/io.h"
+#include "gaitdyn/io/table.h"
 #include "gaitdyn/core/types.h"
 
 #ifdef __cplusplus
