@@ -43,6 +43,7 @@ set_source_files_properties(test_controller_float.c ../src/core/controller.c ../
   PROPERTIES COMPILE_DEFINITIONS "${GD_CTRL_FLOAT_DEFS}")
 gd_add_test(test_c3d)
 gd_add_test(test_c3d_grf)
+gd_add_test(test_c3d_grf_pig)
 gd_add_test(test_markers)
 gd_add_test(test_table)
 gd_add_test(test_csv)
