@@ -48,6 +48,8 @@ static void help(FILE* f) {
           "  --schedule S             single (default) | flexion-extension (one opening while\n"
           "                           the knee flexes, one while it extends) | N (2..%d\n"
           "                           openings over the swing, linear in between)\n"
+          "  --end heel-strike|extension  end each swing at heel strike (default) or where the\n"
+          "                           recorded knee, past its peak, stops extending\n"
           "  --law viscous|orifice    damper law when the model has no damper (default orifice,\n"
           "                           gd_damper_default; docs/damper.md)\n"
           "  --cutoff-hz F            low-pass of the angles (default 6; 0 = none; default 0\n"
@@ -85,7 +87,7 @@ typedef struct tuneArgs {
 
 /* the options (model options already taken out); "--x V" or "--x=V" */
 static int parse(int argc, char** argv, tuneArgs* a) {
-  static const char* const valued[] = {"--side", "--to", "--hs", "--schedule", "--law",
+  static const char* const valued[] = {"--side", "--to", "--hs", "--schedule", "--law", "--end",
                                        "--cutoff-hz", "--rate-hz", "--valve", "-o", "--output",
                                        "--controller-out", "--plot", NULL};
   for (int i = 1; i < argc; i++) {
@@ -112,6 +114,10 @@ static int parse(int argc, char** argv, tuneArgs* a) {
       else
         return gd_args_usage(CMD ": --schedule: '%s' is not single, flexion-extension or 2..%d\n", v,
                              GD_TUNE_MAX_POINTS);
+    } else if (!strcmp(o, "--end")) {
+      if (strcmp(v, "heel-strike") && strcmp(v, "extension"))
+        return gd_args_usage(CMD ": --end: '%s' is not heel-strike or extension\n", v);
+      a->s.end_at_extension = !strcmp(v, "extension");
     } else if (!strcmp(o, "--law")) {
       if (strcmp(v, "viscous") && strcmp(v, "orifice"))
         return gd_args_usage(CMD ": --law: '%s' is not viscous or orifice\n", v);

@@ -165,6 +165,29 @@ static void test_points(void) {
   gd_trial_free(&tr);
 }
 
+/* ending at the knee's return to extension: a swing at u = 0.6 reaches the extension stop and
+ * bounces before heel strike; the window ends there and the opening still comes back */
+static void test_end_at_extension(void) {
+  gdModel m = prosthetic(GD_DAMPER_ORIFICE);
+  gdTrial tr;
+  synth(&m, 0.6, 0.6, 1, &tr);
+  gdTuneSettings s = gd_tune_default_settings;
+  s.end_at_extension = 1;
+  gdTuneSwing sw;
+  char err[256] = "";
+  GD_CHECK_EQ_INT(gd_tune_swing_prepare(&sw, &tr, &m, tr.time[0], tr.time[tr.n - 1], &s, err,
+                                        sizeof err), GD_OK);
+  GD_CHECK(sw.ntarget < tr.n && sw.ntarget > tr.n / 2);
+  GD_CHECK(sw.target_rate[sw.ntarget - 1] >= 0 && sw.target_rate[sw.ntarget - 2] < 0);
+  gdTuneResult r;
+  GD_CHECK_EQ_INT(gd_tune(&m, &sw, 1, &s, &r, err, sizeof err), GD_OK);
+  printf("end at extension: %.3f s of %.3f s, opening %.4f (true 0.6)\n", sw.t_hs - sw.t_to,
+         tr.time[tr.n - 1] - tr.time[0], r.opening[0]);
+  GD_CHECK(fabs(r.opening[0] / 0.6 - 1) < 0.01);
+  gd_tune_swing_free(&sw);
+  gd_trial_free(&tr);
+}
+
 /* deterministic standard normal numbers (Box-Muller on an LCG) */
 static double gauss(unsigned long* st) {
   *st = *st * 6364136223846793005UL + 1442695040888963407UL;
@@ -383,6 +406,7 @@ int main(void) {
   test_knee_step();
   test_recovery();
   test_points();
+  test_end_at_extension();
   test_identify();
   test_reject();
   test_gtk_swings();

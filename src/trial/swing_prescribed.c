@@ -23,6 +23,7 @@ const gdTuneSettings gd_tune_default_settings = {
     .max_evals = 20000,
     .foot = {0.08, 0.15, 0.05},
     .ground = 0.0,
+    .end_at_extension = 0,
 };
 
 static const char* const schedule_names[] = {"single", "flexion-extension", "points"};
@@ -121,6 +122,17 @@ static void fill_target(gdTuneSwing* sw, const gdTrial* tr, const gdModel* m, si
   }
 }
 
+/* the first sample after the knee's peak in [i0, i1] where it stops
+ * extending (θ̇k >= 0), else i1 */
+static size_t extension_end(const gdTrial* tr, size_t i0, size_t i1) {
+  size_t ipk = i0;
+  for (size_t i = i0; i <= i1; i++)
+    if (tr->qt[i] + tr->qs[i] > tr->qt[ipk] + tr->qs[ipk]) ipk = i;
+  for (size_t i = ipk + 1; i <= i1; i++)
+    if (tr->qdt[i] + tr->qds[i] >= 0.0) return i;
+  return i1;
+}
+
 gdStatus gd_tune_swing_prepare(gdTuneSwing* sw, const gdTrial* tr, const gdModel* m,
                                double t_to, double t_hs, const gdTuneSettings* s, char* err,
                                size_t err_sz) {
@@ -137,7 +149,9 @@ gdStatus gd_tune_swing_prepare(gdTuneSwing* sw, const gdTrial* tr, const gdModel
   GD_RETURN_IF(t_to < tr->time[0] - 1e-9 || t_hs > tr->time[tr->n - 1] + 1e-9, GD_ERR_DOMAIN,
                err, err_sz, "tune: swing %.3f..%.3f s is not inside the recording (%.3f..%.3f s)",
                t_to, t_hs, tr->time[0], tr->time[tr->n - 1]);
-  const size_t i0 = nearest(tr->time, tr->n, t_to), i1 = nearest(tr->time, tr->n, t_hs);
+  const size_t i0 = nearest(tr->time, tr->n, t_to);
+  size_t i1 = nearest(tr->time, tr->n, t_hs);
+  if (s->end_at_extension) i1 = extension_end(tr, i0, i1);
   GD_RETURN_IF(i1 < i0 + 4, GD_ERR_NODATA, err, err_sz,
                "tune: swing %.3f..%.3f s holds %zu samples, expected at least 5", t_to, t_hs,
                i1 >= i0 ? i1 - i0 + 1 : 0);

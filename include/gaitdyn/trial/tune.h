@@ -60,6 +60,8 @@ typedef struct gdTuneSettings {
   int max_evals;      /* most swing simulations per tuning (20000) */
   gdFoot foot;        /* foot for the toe clearance (gd_swing_default_settings.foot) */
   double ground;      /* m below the hip (0 = lt + ls + ankle_height) */
+  int end_at_extension; /* 1: the swing ends where the recorded knee, past its peak, stops
+                           extending (θ̇k >= 0), if that comes before heel strike (0) */
 } gdTuneSettings;
 
 GD_API extern const gdTuneSettings gd_tune_default_settings;
@@ -87,7 +89,8 @@ typedef struct gdTuneSwing {
   double negative_work;  /* J, ∫ min(0, τneed θ̇k) dt (<= 0): what it must absorb */
 } gdTuneSwing;
 
-/* Prepare the swing [t_to, t_hs] (s, snapped to the nearest samples) of the
+/* Prepare the swing [t_to, t_hs] (s, snapped to the nearest samples; with
+ * s->end_at_extension ended earlier at the knee's return to extension) of the
  * filtered trial tr for the model m (finalized, with a damper). Errors
  * (GD_ERR_ARG, GD_ERR_DOMAIN, GD_ERR_NONFINITE, GD_ERR_NOMEM) with a
  * message: no sample in the swing, fewer than 5 samples, non-finite
