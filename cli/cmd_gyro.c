@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "gaitdyn/gyro/events.h"
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_map.h"
 #include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/imu.h"
 #include "gaitdyn/io/io.h"
@@ -35,7 +36,7 @@ static void help(FILE* f) {
   fprintf(f,
           "usage: gaitdyn gyro IN.csv -o STRIDES.csv [--events EVENTS.csv] [--json SUMMARY.json]\n"
           "                    [--thigh-length M --shank-length M | --height M]\n"
-          "                    [--axis x|y|z [--flip]] [--rate HZ] [-q]\n\n"
+          "                    [--axis x|y|z [--flip]] [--rate HZ] [--map MAP.json] [-q]\n\n"
           "Gait events (heel strike HS, toe-off TO, mid-swing MS), temporal parameters and\n"
           "stride length/velocity from shank (and thigh) gyroscopes of one or both legs;\n"
           "events also from foot gyroscopes (on the shoe or instep).\n"
@@ -71,6 +72,8 @@ static void help(FILE* f) {
           "  --axis x|y|z          sagittal axis of every sensor (default: detected, see docs/gyro.md)\n"
           "  --flip                with --axis: the axis points the other way (shank mid-swing < 0)\n"
           "  --rate HZ             sample rate when there is no time_s column (or resample to it)\n"
+          "  --map MAP.json        read a CSV with its own column names, scales and units: the map\n"
+          "                        names each sensor's columns (docs/gyro.md §4; examples/maps/)\n"
           "  -q, --quiet           no progress bar (drawn on stderr, when it is a terminal,\n"
           "                        while a CSV is read: 24 h at 100 Hz take about 14 s)\n\n"
           "output columns (STRIDES.csv):\n"
@@ -277,7 +280,7 @@ static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char
 /* ------------------------------------------------------------------------ */
 
 int gd_cmd_gyro(int argc, char** argv) {
-  const char *in = NULL, *out = NULL, *evout = NULL, *jsout = NULL;
+  const char *in = NULL, *out = NULL, *evout = NULL, *jsout = NULL, *mapin = NULL;
   double lt = NAN, ls = NAN, height = NAN, rate = NAN;
   int axis = -1, flip = 0, quiet = 0;
 
@@ -317,6 +320,9 @@ int gd_cmd_gyro(int argc, char** argv) {
       NEED_NUMBER(ls, "m");
     } else if (!strcmp(a, "--height")) {
       NEED_NUMBER(height, "m");
+    } else if (!strcmp(a, "--map")) {
+      NEED_VALUE();
+      mapin = v;
     } else if (!strcmp(a, "--rate")) {
       NEED_NUMBER(rate, "Hz");
     } else if (!strcmp(a, "--axis")) {
@@ -367,7 +373,11 @@ int gd_cmd_gyro(int argc, char** argv) {
   ro.max_gap_s = MAX_GAP_S;
   if (gd_cli_progress_wanted(quiet)) ro.progress = gd_cli_progress_bar;
   gdGaitRecording rec;
-  gdStatus st = gd_gait_read(&rec, in, &ro, err, sizeof err);
+  gdSensorMap map;
+  gdStatus st = mapin ? gd_gait_map_read(mapin, &map, err, sizeof err) : GD_OK;
+  if (st == GD_OK)
+    st = mapin ? gd_gait_read_csv_map(&rec, in, &map, &ro, err, sizeof err)
+               : gd_gait_read(&rec, in, &ro, err, sizeof err);
   if (st != GD_OK) {
     fprintf(stderr, "%s: %s\n", CMD, err[0] ? err : gd_status_str(st));
     return st == GD_ERR_ARG ? GD_EXIT_USAGE : GD_EXIT_FAIL;

@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_map.h"
 #include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/imu.h"
 #include "gaitdyn/io/io.h"
@@ -729,4 +730,124 @@ gdStatus gd_gait_sto_has_gyro(const char* path, int* found, char* err, size_t er
   }
   gdi_free(h.labels);
   return GD_OK;
+}
+
+/* ------------------------------------------------------------------------ */
+/* reading through a sensor map (gait_map.h) */
+
+int gd_gait_map_segment(const char* sensor, int* side, int* seg) {
+  return sensor && side && seg && parse_imu_name(sensor, strlen(sensor), side, seg);
+}
+
+/* the column named `want` (blanks around it ignored, as the CSV reader trims the header's) */
+static long map_column(const gdTable* t, const char* want) {
+  char buf[GD_MAP_NAME];
+  snprintf(buf, sizeof buf, "%s", want);
+  return gd_table_find(t, trim(buf));
+}
+
+/* the gyroscope and accelerometer columns the map names */
+static gdStatus find_map_columns(const gdTable* t, const char* path, const gdSensorMap* map, gyroCol* gc,
+                                 size_t* ng, int have[2][GD_NSEG][6], char* err, size_t err_sz) {
+  *ng = 0;
+  for (size_t k = 0; k < map->nsensors; k++) {
+    const gdSensorMapEntry* e = &map->sensor[k];
+    int s, g;
+    GD_RETURN_IF(!gd_gait_map_segment(e->sensor, &s, &g), GD_ERR_ARG, err, err_sz,
+                 "%s: map sensor '%s' is not a leg segment", path, e->sensor);
+    for (int a = 0; a < 2; a++)
+      for (int ax = 0; ax < 3; ax++) {
+        const char* nm = a ? e->acc[ax] : e->gyr[ax];
+        if (!nm[0]) continue;
+        long c = map_column(t, nm);
+        GD_RETURN_IF(c < 0, GD_ERR_FORMAT, err, err_sz, "%s:1: map sensors.%s: no column '%s' in the file", path,
+                     e->sensor, nm);
+        GD_RETURN_IF(have[s][g][a * ACC + ax], GD_ERR_FORMAT, err, err_sz,
+                     "%s:1: map sensors.%s: axis %c given twice", path, e->sensor, 'x' + ax);
+        have[s][g][a * ACC + ax] = 1;
+        gc[(*ng)++] = (gyroCol){(size_t)c, s, g, ax, a ? e->acc_to_m_s2 : e->gyr_to_rad_s, 0, 0, a};
+      }
+  }
+  int nevent = 0;
+  for (int s = 0; s < 2; s++)
+    for (int ax = 0; ax < 3; ax++) nevent += have[s][GD_SHANK][ax] + have[s][GD_FOOT][ax];
+  GD_RETURN_IF(!nevent, GD_ERR_NODATA, err, err_sz, "%s: the map names no shank or foot gyroscope", path);
+  return GD_OK;
+}
+
+/* a sensor's rows that repeat the previous row on every one of its channels
+ * (2 or more) become NaN, to be interpolated between its own samples; the
+ * note says how many */
+static void mark_repeats(gdTable* t, const gyroCol* gc, size_t ng, const char* sensor, int side, int seg,
+                         double rate, char* note, size_t note_sz) {
+  size_t ch[6], nch = 0, n = t->nrows, rep = 0;
+  for (size_t k = 0; k < ng; k++)
+    if (gc[k].side == side && gc[k].seg == seg) ch[nch++] = gc[k].col;
+  if (nch < 2) return;
+  /* from the last row back, so a run of repeats compares with the sample itself */
+  for (size_t i = n - 1; i > 0; i--) {
+    int same = 1;
+    for (size_t c = 0; c < nch && same; c++) same = t->col[ch[c]].v[i] == t->col[ch[c]].v[i - 1];
+    if (!same) continue;
+    for (size_t c = 0; c < nch; c++) t->col[ch[c]].v[i] = NAN;
+    rep++;
+  }
+  if (!rep) return;
+  char msg[200];
+  if (rep * 10 >= n * 3) /* 30 % or more: a sensor slower than the rows */
+    snprintf(msg, sizeof msg,
+             "%s: %zu of %zu samples repeat the previous one (true rate ~%.0f Hz): interpolated to %.4g Hz",
+             sensor, rep, n, rate * (double)(n - rep) / (double)n, rate);
+  else
+    snprintf(msg, sizeof msg, "%s: %zu repeated sample%s (every channel equal to the previous row) interpolated",
+             sensor, rep, rep == 1 ? "" : "s");
+  note_add(note, note_sz, msg);
+}
+
+static gdStatus build_map(gdGaitRecording* rec, gdTable* t, const char* path, const gdSensorMap* map,
+                          const gdGaitReadOptions* o, gyroCol* gc, double** xp, double** up, char* err,
+                          size_t err_sz) {
+  GD_RETURN_IF(t->nrows < 2, GD_ERR_NODATA, err, err_sz, "%s: no data rows", path);
+  int have[2][GD_NSEG][6] = {{{0}}};
+  size_t ng = 0;
+  GD_TRY(find_map_columns(t, path, map, gc, &ng, have, err, err_sz));
+  long tc = -1;
+  if (map->time[0]) {
+    tc = map_column(t, map->time);
+    GD_RETURN_IF(tc < 0, GD_ERR_FORMAT, err, err_sz, "%s:1: map time column '%s' is not in the file", path,
+                 map->time);
+    for (size_t i = 0; i < t->nrows; i++) t->col[tc].v[i] *= map->time_to_s;
+    GD_TRY(gd_table_check_time(t, (size_t)tc, err, err_sz));
+  }
+  double rate = o->rate_hz > 0 ? o->rate_hz : tc >= 0 ? gd_imu_rate_from_time(t->col[tc].v, t->nrows) : NAN;
+  for (size_t k = 0; k < map->nsensors; k++) {
+    int s, g;
+    gd_gait_map_segment(map->sensor[k].sensor, &s, &g);
+    mark_repeats(t, gc, ng, map->sensor[k].sensor, s, g, rate, rec->note, sizeof rec->note);
+  }
+  return build(rec, t, path, o, gc, ng, have, tc, xp, up, err, err_sz);
+}
+
+gdStatus gd_gait_read_csv_map(gdGaitRecording* rec, const char* path, const gdSensorMap* map,
+                              const gdGaitReadOptions* opt, char* err, size_t err_sz) {
+  GD_RETURN_IF(!rec || !path || !map, GD_ERR_ARG, err, err_sz, "gait: no recording, path or map");
+  memset(rec, 0, sizeof *rec);
+  gdGaitReadOptions ro = opt ? *opt : gd_gait_read_default_options;
+  if (!(ro.rate_hz > 0) && !map->time[0]) ro.rate_hz = map->rate_hz; /* the map's rate for untimed rows */
+  const gdGaitReadOptions* o = &ro;
+  GD_TRY(check_options(path, o, err, err_sz));
+  gdCsvOptions co = gd_csv_default_options;
+  co.empty = GD_CSV_EMPTY_NAN;
+  co.allow_nonfinite = 1;
+  co.header_rows = map->header_rows > 0 ? map->header_rows : 1;
+  co.progress = o->progress;
+  co.progress_user = o->progress_user;
+  gdTable* t = NULL;
+  GD_TRY(gd_csv_read(path, &co, &t, err, err_sz));
+  rec->rows = t->nrows;
+  double* x = NULL;
+  double* u = NULL;
+  gyroCol* gc = gdi_calloc(6 * map->nsensors + 1, sizeof *gc);
+  gdStatus st = gc ? build_map(rec, t, path, map, o, gc, &x, &u, err, err_sz) : GD_ERR_NOMEM;
+  return read_finish(st, rec, path, t, gc, x, u, err, err_sz);
 }

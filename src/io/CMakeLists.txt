@@ -22,5 +22,6 @@ gd_layer(io SOURCES
   unit.c
   json/controller_json.c
   json/model_json.c
+  json/sensor_map_json.c
   DEPS PkgConfig::CJSON PkgConfig::EXPAT)
 target_include_directories(gdo_io PRIVATE ${CSV_INCLUDE_DIR})

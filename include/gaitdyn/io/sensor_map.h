@@ -1,0 +1,77 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* gaitdyn: a sensor map, read from JSON (src/io/json/sensor_map_json.c):
+ * which columns of a user's own file hold which sensor's gyroscope and
+ * accelerometer axes, their scale and unit, and the time column and its unit,
+ * so a file is read as it is, without renaming. The gyroscope reader that
+ * uses it is gaitdyn/gyro/gait_map.h; docs/gyro.md §4 describes the format:
+ *
+ *   {
+ *     "header_rows": 1,
+ *     "time": {"column": "Time_2", "unit": "ms"},
+ *     "sensors": {
+ *       "right_shank": {
+ *         "gyr": ["Gyro_read_x_2", "Gyro_read_y_2", "Gyro_read_z_2"],
+ *         "gyr_unit": "dps", "gyr_scale": 0.01,
+ *         "acc": ["Acc_read_x_2", "Acc_read_y_2", "Acc_read_z_2"],
+ *         "acc_unit": "g", "acc_scale": 0.0001
+ *       }
+ *     }
+ *   }
+ *
+ * value in the file × scale = value in unit. "gyr"/"acc": 1-3 column names
+ * for the axes x, y, z (null or "" for an absent axis). Units: gyroscope dps
+ * (deg_s) or rad_s; accelerometer g or m_s2; time s, ms or us. "time" may be
+ * null or absent: evenly spaced rows at "rate_hz" (or the reader's rate).
+ * "comment" is free text. Unknown keys are errors. */
+#ifndef GAITDYN_SENSOR_MAP_H
+#define GAITDYN_SENSOR_MAP_H
+
+#include <stddef.h>
+
+#include "gaitdyn/core/types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define GD_MAP_MAX_SENSORS 16 /* sensors in one map */
+#define GD_MAP_NAME 96        /* longest column or sensor name + 1 */
+
+/* one sensor of a map */
+typedef struct gdSensorMapEntry {
+  char sensor[GD_MAP_NAME];    /* the map's key, e.g. "left_shank" */
+  char gyr[3][GD_MAP_NAME];    /* columns of the gyroscope axes x, y, z ("" = absent) */
+  char acc[3][GD_MAP_NAME];    /* columns of the accelerometer axes ("" = absent) */
+  double gyr_to_rad_s;         /* file value × this = rad/s (scale × unit) */
+  double acc_to_m_s2;          /* file value × this = m/s^2 */
+} gdSensorMapEntry;
+
+/* a whole map */
+typedef struct gdSensorMap {
+  int header_rows;             /* rows of column names (1 default; 2 for a sensor row + axis row,
+                                  the names then joined with '_' as gd_csv_read does) */
+  char time[GD_MAP_NAME];      /* time column ("" = none) */
+  double time_to_s;            /* time value × this = s */
+  double rate_hz;              /* "rate_hz": Hz of evenly spaced rows when there is no time column
+                                  (0: not given) */
+  size_t nsensors;
+  gdSensorMapEntry sensor[GD_MAP_MAX_SENSORS];
+} gdSensorMap;
+
+/* Parse the map in text[0..len) (name for messages) into *m. Errors
+ * (GD_ERR_FORMAT, message "name: ..." naming the key): not JSON (with the
+ * line), a key or value of the wrong type, an unknown key, an unknown unit,
+ * a scale that is not a finite number > 0, no sensor, more than
+ * GD_MAP_MAX_SENSORS, a name longer than GD_MAP_NAME - 1, a sensor with no
+ * gyroscope column. */
+GD_API gdStatus gd_sensor_map_parse(const char* text, size_t len, const char* name, gdSensorMap* m, char* err,
+                                    size_t err_sz);
+
+/* Read the map file at path (at most 1 MB) with gd_sensor_map_parse;
+ * GD_ERR_IO when it cannot be read. */
+GD_API gdStatus gd_sensor_map_read(const char* path, gdSensorMap* m, char* err, size_t err_sz);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* GAITDYN_SENSOR_MAP_H */
