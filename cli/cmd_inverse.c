@@ -78,6 +78,7 @@ static void help(FILE* f) {
           "  --force-cutoff HZ     low-pass cut-off of the forces (default: the same as --cutoff,\n"
           "                        Kristianslund et al. 2012; 0 = none)\n"
           "  --contact-threshold N vertical force above which the foot is in contact (default 20)\n"
+          "  --plate K             the table's FP<K> columns when it has several plates\n"
           "  --no-grf              the two-link model even when the input has forces\n"
           "  --format csv|sto      output format (default: from OUT's extension, else csv);\n"
           "                        sto adds hip_flexion_<side>_moment and knee_angle_<side>_moment\n"
@@ -313,6 +314,7 @@ typedef struct kin_args {
   double force_cutoff;  /* --force-cutoff HZ, < 0 = the markers' */
   double threshold;     /* --contact-threshold N */
   int no_grf;           /* --no-grf: the two-link model even when forces exist */
+  int plate;            /* --plate K: the GTK table's FP<K> (0: the only one) */
 } kin_args;
 
 /* the subject options the model parser also reads: the body mass (taken out
@@ -412,8 +414,9 @@ static int leg_grf(const kin_args* k, const char* in_path, const gdTable* t, gdC
     return 1;
   }
   if (gd_grf_gtk_plates(t, NULL, 0) == 0) return 0;
-  if (gd_grf_from_gtk(g, t, 0, k->threshold, err, sizeof err) != GD_OK) {
-    fprintf(stderr, CMD ": %s\n", err);
+  gdStatus s = gd_grf_from_gtk(g, t, k->plate, k->threshold, err, sizeof err);
+  if (s != GD_OK) {
+    fprintf(stderr, CMD ": %s%s\n", err, s == GD_ERR_ARG ? " with --plate K" : "");
     return -1;
   }
   snprintf(what, what_sz, "%s: %s columns (moment about the lab origin)", in_path, g->source);
@@ -584,7 +587,7 @@ int gd_cmd_inverse(int argc, char** argv) {
       return GD_EXIT_OK;
     }
   /* the subject's mass for the three-segment model, the model options, then ours */
-  kin_args kin = {NAN, 0, GD_ANTHRO_WINTER2009, GD_SEX_MALE, NULL, -1.0, 20.0, 0};
+  kin_args kin = {NAN, 0, GD_ANTHRO_WINTER2009, GD_SEX_MALE, NULL, -1.0, 20.0, 0, 0};
   int rc = peek_subject(&argc, argv, &kin);
   if (rc) return rc;
   gdModel model;
@@ -624,6 +627,12 @@ int gd_cmd_inverse(int argc, char** argv) {
       if (!has) goto missing;
       if (!gd_args_real(argv[++i], 0, INFINITY, GD_ARGS_OPEN_LO, &kin.threshold))
         return gd_args_usage(CMD ": --contact-threshold: '%s' is not a force > 0 N\n", argv[i]);
+    } else if (!strcmp(a, "--plate")) {
+      if (!has) goto missing;
+      long k = 0;
+      if (!gd_args_whole(argv[++i], 1, 99, &k))
+        return gd_args_usage(CMD ": --plate: '%s' is not a force plate number 1..99\n", argv[i]);
+      kin.plate = (int)k;
     } else if (!strcmp(a, "--no-grf")) {
       kin.no_grf = 1;
     } else if (!strcmp(a, "--moving-hip")) {
