@@ -38,6 +38,7 @@ add_subdirectory(src)
 if(GD_BUILD_CLI)
   add_subdirectory(cli)
 endif()
+add_subdirectory(python) # the Python package; GD_BUILD_PYTHON, ON when python3 has cffi and numpy
 if(GD_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Set up (Debian packages), build and run every gaitdyn test:
 #   1. a warning-free (-Werror) optimised build and the whole ctest suite
-#      (unit, real-data, CLI golden, install tests);
+#      (unit, real-data, CLI golden, install tests), then the Python
+#      package's pytest suite (python/tests, Debian's /usr/bin/python3);
 #   2. a -Werror build with clang (gcc is the compiler of step 1), then the
 #      same suite under AddressSanitizer + UndefinedBehaviorSanitizer;
 #   3. a representative subset of the CLI golden tests with the gaitdyn binary
@@ -20,6 +21,15 @@ echo "== gaitdyn: build and test (RelWithDebInfo, -Werror)"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGD_WERROR=ON >/dev/null
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
+
+echo "== gaitdyn: Python package (pytest: the API against the CLI, errors, cohort)"
+[ -d build/python/gaitdyn ] || { echo "test.sh: build/python/gaitdyn not built (GD_BUILD_PYTHON)" >&2; exit 1; }
+py_rc=0
+GAITDYN_CLI=$PWD/build/cli/gaitdyn PYTHONPATH=$PWD/build/python \
+  /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests || py_rc=$?
+# pytest's 5 = no test collected: a broken suite, not a pass
+[ "$py_rc" = 5 ] && echo "test.sh: pytest collected no tests" >&2
+[ "$py_rc" = 0 ] || exit 1
 
 if [ "${GD_SKIP_CLANG:-0}" != 1 ] && command -v clang >/dev/null; then
   echo "== gaitdyn: warning-free build with clang (-Werror)"

@@ -1,0 +1,199 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Generate the C source of gaitdyn's cffi extension (API mode).
+
+Run by CMake: ``python3 build_ffi.py OUT.c``. The declarations below are the
+subset of the public headers (include/gaitdyn/**) the Python package uses;
+structures are declared with ``...;`` so the C compiler, which compiles the
+generated file against the real headers, supplies their layout and checks
+every declared member and signature."""
+import sys
+
+import cffi
+
+CDEF = r"""
+typedef enum gdStatus { GD_OK = 0, GD_ERR_ARG, GD_ERR_MODEL, GD_ERR_NONFINITE, GD_ERR_SINGULAR,
+  GD_ERR_WORKSPACE, GD_ERR_NOMEM, GD_ERR_IO, GD_ERR_FORMAT, GD_ERR_UNITS, GD_ERR_DOMAIN,
+  GD_ERR_NODATA, GD_ERR_UNSUPPORTED, GD_NSTATUS } gdStatus;
+const char* gd_status_str(gdStatus s);
+void gd_free(void* p);
+#define GD_NWARNING ...
+typedef struct gdWarningStat { long count; long last_index; } gdWarningStat;
+
+/* core/model.h, preset.h, anthro.h */
+typedef enum gdDamperLaw { GD_DAMPER_NONE = 0, GD_DAMPER_VISCOUS, GD_DAMPER_ORIFICE, ... } gdDamperLaw;
+typedef struct gdSegment { double mass; double length; double com; double inertia; } gdSegment;
+typedef struct gdDamper { gdDamperLaw law; double s; double b; double beta; double viscous;
+  double piston_area; double orifice_area; double discharge; double density; double friction;
+  double min_opening; } gdDamper;
+typedef struct gdModel { char name[]; char source[]; double gravity; gdSegment thigh;
+  gdSegment shank; gdDamper damper; double knee_min; double knee_max; double d11; double d22;
+  double h; double g1; double g2; ...; } gdModel;
+gdStatus gd_model_finalize(gdModel* m, char* err, size_t err_sz);
+gdStatus gd_model_preset(gdModel* m, const char* name, char* err, size_t err_sz);
+const char* const* gd_model_preset_names(void);
+typedef enum gdAnthroTable { GD_ANTHRO_WINTER2009 = 0, GD_ANTHRO_DELEVA1996, ... } gdAnthroTable;
+typedef enum gdSex { GD_SEX_MALE = 0, GD_SEX_FEMALE } gdSex;
+typedef struct gdAnthroInput { double body_mass; double height; gdSex sex; gdAnthroTable table;
+  double thigh_length; double shank_length; ...; } gdAnthroInput;
+extern const gdAnthroInput gd_anthro_default_input;
+gdStatus gd_anthro_model(gdModel* m, const gdAnthroInput* in, char* err, size_t err_sz);
+gdStatus gd_model_load_json(gdModel* m, const char* path, char* err, size_t err_sz);
+gdStatus gd_model_parse_json(gdModel* m, const char* text, size_t len, const char* what,
+                             char* err, size_t err_sz);
+gdStatus gd_model_to_json(const gdModel* m, char** res, char* err, size_t err_sz);
+
+/* trial/trial.h */
+typedef struct gdTrialSettings { double cutoff_hz; int order; double uniform_tol; ...; } gdTrialSettings;
+extern const gdTrialSettings gd_trial_default_settings;
+typedef struct gdTrial { size_t n; double rate_hz; double* time; double* qt; double* qs;
+  double* knee; double* qdt; double* qds; double* qddt; double* qdds; double* tau_hip;
+  double* tau_knee; double* tau_damper; double* hip_acc_x; double* hip_acc_y;
+  gdWarningStat warning[]; ...; } gdTrial;
+typedef struct gdTrialInputs { const double* hip_acc_x; const double* hip_acc_y;
+  const double* valve; } gdTrialInputs;
+gdStatus gd_trial_inverse(gdTrial* res, const gdModel* m, const gdTrialSettings* s, size_t n,
+  const double* time, const double* qt, const double* qs, const gdTrialInputs* in, char* err,
+  size_t err_sz);
+gdStatus gd_trial_inverse_joints(gdTrial* res, const gdModel* m, const gdTrialSettings* s,
+  size_t n, const double* time, const double* hip_flexion, const double* knee_flexion,
+  const double* pelvis_tilt, const gdTrialInputs* in, char* err, size_t err_sz);
+void gd_trial_free(gdTrial* t);
+
+/* io: tables, readers, C3D, GRF */
+typedef int... gdUnit;
+typedef struct gdColumn { char* name; gdUnit unit; double* v; } gdColumn;
+typedef struct gdMeta { char* key; char* value; } gdMeta;
+typedef struct gdTable { size_t nrows; size_t ncols; gdColumn* col; long* line; size_t nmeta;
+  gdMeta* meta; char* source; char warning[]; ...; } gdTable;
+void gd_table_free(gdTable* t);
+const char* gd_unit_suffix(gdUnit u);
+typedef enum gdFormat { GD_FORMAT_AUTO = 0, GD_FORMAT_CSV, GD_FORMAT_MOT, GD_FORMAT_TRC,
+  GD_FORMAT_C3D, ... } gdFormat;
+typedef enum gdCsvEmpty { GD_CSV_EMPTY_ERROR = 0, GD_CSV_EMPTY_NAN } gdCsvEmpty;
+typedef struct gdCsvOptions { char delim; char comment; int header_rows; gdCsvEmpty empty;
+  int allow_nonfinite; ...; } gdCsvOptions;
+extern const gdCsvOptions gd_csv_default_options;
+gdStatus gd_io_read(const char* path, gdFormat fmt, const gdCsvOptions* csv_opts, gdTable** out,
+                    char* err, size_t err_sz);
+typedef struct gdC3d gdC3d;
+typedef struct gdC3dInfo { int point_count; double point_rate; long first_frame;
+  long frame_count; double start_time; char point_units[]; double point_to_m;
+  int analog_count; int analog_per_frame; double analog_rate; int event_count;
+  int force_plate_count; int warning_count; ...; } gdC3dInfo;
+typedef struct gdC3dEvent { const char* label; const char* context; const char* description;
+  double time; } gdC3dEvent;
+gdStatus gd_c3d_open(gdC3d** out, const char* path, char* err, size_t err_sz);
+void gd_c3d_close(gdC3d* c);
+const char* gd_c3d_warnings(const gdC3d* c);
+const gdC3dInfo* gd_c3d_info(const gdC3d* c);
+const char* gd_c3d_analog_label(const gdC3d* c, int i);
+const char* gd_c3d_analog_units(const gdC3d* c, int i);
+gdStatus gd_c3d_read_analog(const gdC3d* c, long first, long nsamples, double* out);
+gdStatus gd_c3d_event(const gdC3d* c, int i, gdC3dEvent* out);
+gdStatus gd_c3d_points_table(const gdC3d* c, int markers_only, gdTable** out, char* err,
+                             size_t err_sz);
+double gd_c3d_body_mass(const gdC3d* c);
+typedef struct gdGrf { size_t n; double rate_hz; double t0; double* force; double* cop;
+  double* free_moment; int side; int up_axis; char source[]; ...; } gdGrf;
+void gd_grf_free(gdGrf* g);
+typedef struct gdGrfOptions { double threshold_N; int up_axis; } gdGrfOptions;
+extern const gdGrfOptions gd_grf_default_options;
+int gd_grf_gtk_plates(const gdTable* t, int* plates, int max);
+gdStatus gd_grf_from_gtk(gdGrf* g, const gdTable* t, int plate, double threshold_N, char* err,
+                         size_t err_sz);
+gdStatus gd_grf_read(const char* path, const gdGrfOptions* opts, gdGrf feet[2], char* err,
+                     size_t err_sz);
+
+/* trial/kinetics.h */
+typedef enum gdMarkerSide { GD_MARKERS_RIGHT = 0, GD_MARKERS_LEFT = 1 } gdMarkerSide;
+typedef struct gdMarkerSettings { gdMarkerSide side; ...; } gdMarkerSettings;
+typedef struct gdKineticsSettings { gdMarkerSettings markers; const char* heel; const char* toe;
+  double body_mass; gdAnthroTable table; gdSex sex; double cutoff_hz; double force_cutoff_hz;
+  int order; double contact_threshold_N; double gravity; } gdKineticsSettings;
+extern const gdKineticsSettings gd_kinetics_default_settings;
+#define GD_NE_NJOINT ...
+#define GD_NE_NSEG ...
+typedef struct gdKinetics { size_t n; double rate_hz; double* time; double* angle_rad[];
+  double* angvel_rad_s[]; double* moment_Nm[]; double* moment_Nm_per_kg[]; double* force_N[];
+  double* power_W[]; double* power_W_per_kg[]; double* grf_N; double* cop_m;
+  unsigned char* contact; size_t first; size_t last; double cutoff_hz; double force_cutoff_hz;
+  double body_mass; gdSegment seg[]; char hip_name[]; char knee_name[]; char ankle_name[];
+  char heel_name[]; char toe_name[]; char grf_source[]; long filled; ...; } gdKinetics;
+gdStatus gd_kinetics_compute(gdKinetics* res, const gdTable* t, const gdGrf* g,
+                             const gdKineticsSettings* s, char* err, size_t err_sz);
+void gd_kinetics_free(gdKinetics* k);
+
+/* gyro/gait.h, gait_read.h */
+typedef enum gdEventType { GD_EVENT_HS = 0, GD_EVENT_TO = 1, GD_EVENT_MS = 2 } gdEventType;
+typedef struct gdEvent { double time; long index; gdEventType type; int side; } gdEvent;
+typedef struct gdStride { int side; long hs; long to; long ms; long next_hs; double hs_time;
+  double to_time; double ms_time; double next_hs_time; int bout; unsigned flags; } gdStride;
+typedef struct gdTemporal { int side; double hs_time; double stride_time; double stance;
+  double swing; double stance_pct; double swing_pct; double cadence; double step_time;
+  double double_support; double double_support_pct; int bout; unsigned flags; } gdTemporal;
+typedef struct gdGaitInput { const double* gyro[2][3]; int naxes[2][3]; size_t n; double t0;
+  double rate_hz; int axis_given; double axis[3]; } gdGaitInput;
+typedef struct gdGaitSettings { ...; } gdGaitSettings;
+typedef struct gdGaitResult { double* w[2][3]; int event_segment[2]; size_t n; double t0;
+  double rate_hz; gdEvent* ev; size_t nev; gdStride* st; size_t nst; gdTemporal* tp;
+  double* net_rot; int nbout; size_t n_turn; double still_s; ...; } gdGaitResult;
+gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSettings* s);
+void gd_gait_free(gdGaitResult* r);
+typedef struct gdGaitReadOptions { double rate_hz; int axis; int flip; double max_gap_s;
+  double min_duration_s; ...; } gdGaitReadOptions;
+extern const gdGaitReadOptions gd_gait_read_default_options;
+typedef struct gdGaitRecording { gdGaitInput in; size_t rows; int resampled; char note[]; ...; }
+  gdGaitRecording;
+gdStatus gd_gait_read(gdGaitRecording* rec, const char* path, const gdGaitReadOptions* opt,
+                      char* err, size_t err_sz);
+void gd_gait_recording_free(gdGaitRecording* rec);
+
+/* app/analyze.h */
+typedef enum gdMvtSex { GD_MVT_MALE = 0, GD_MVT_FEMALE, ... } gdMvtSex;
+typedef enum gdMvtAgeGroup { GD_MVT_AGE_18_25 = 0, GD_MVT_AGE_55_65, GD_MVT_AGE_65_PLUS, ... }
+  gdMvtAgeGroup;
+typedef struct gdMvtSubject { gdMvtSex sex; gdMvtAgeGroup age; double mass; double height; }
+  gdMvtSubject;
+#define GD_ANALYZE_MAX_SPEEDS ...
+typedef struct gdAnalyzeSettings { gdTrialSettings trial; gdMvtSubject subject; int n_speeds;
+  double speeds[]; int n_strides; const char* grf_path; double body_mass_kg; ...; }
+  gdAnalyzeSettings;
+extern const gdAnalyzeSettings gd_analyze_default_settings;
+typedef struct gdAnalyzeSummary { int synthetic; int n_inputs; int n_gyro_inputs;
+  int n_strides[2]; double knee_peak_torque; int n_kinetics; int n_clean_strides[2];
+  char first_file[]; ...; } gdAnalyzeSummary;
+gdStatus gd_analyze(const gdModel* m, const char* const* inputs, size_t ninputs,
+  const char* outdir, const gdAnalyzeSettings* s, gdAnalyzeSummary* summary, char* err,
+  size_t err_sz);
+"""
+
+SOURCE = r"""
+#include "gaitdyn/gaitdyn.h"
+#include "gaitdyn/core/anthro.h"
+#include "gaitdyn/core/preset.h"
+#include "gaitdyn/io/io.h"
+#include "gaitdyn/io/c3d.h"
+#include "gaitdyn/io/c3d_grf.h"
+#include "gaitdyn/io/grf.h"
+#include "gaitdyn/io/grf_read.h"
+#include "gaitdyn/io/grf_table.h"
+#include "gaitdyn/io/model_json.h"
+#include "gaitdyn/trial/trial.h"
+#include "gaitdyn/trial/kinetics.h"
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_read.h"
+#include "gaitdyn/app/analyze.h"
+"""
+
+
+def make_ffi():
+    ffi = cffi.FFI()
+    ffi.cdef(CDEF)
+    ffi.set_source("gaitdyn._gaitdyn_cffi", SOURCE)
+    return ffi
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: build_ffi.py OUT.c")
+    make_ffi().emit_c_code(sys.argv[1])

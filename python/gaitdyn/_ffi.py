@@ -1,0 +1,114 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The compiled binding, the library's errors as exceptions, and numpy views
+of library-owned memory (no copies)."""
+import numpy as np
+
+from ._gaitdyn_cffi import ffi, lib
+
+ERR_SIZE = 4096
+
+
+class Error(Exception):
+    """A gaitdyn library error. ``status`` is the gdStatus name (e.g.
+    "GD_ERR_FORMAT"), ``code`` its number; the message is the library's
+    (file, line, column and what was expected, where it applies)."""
+
+    def __init__(self, message, status="GD_ERR_ARG", code=None):
+        super().__init__(message)
+        self.status = status
+        self.code = code
+
+
+class ArgumentError(Error, ValueError):
+    """Invalid argument or settings (GD_ERR_ARG, GD_ERR_MODEL, GD_ERR_DOMAIN,
+    GD_ERR_NONFINITE, GD_ERR_NODATA, GD_ERR_UNITS)."""
+
+
+class FileError(Error, OSError):
+    """A file could not be read or written (GD_ERR_IO)."""
+
+
+class FormatError(Error, ValueError):
+    """A file's content is malformed, truncated or unsupported
+    (GD_ERR_FORMAT, GD_ERR_UNSUPPORTED)."""
+
+
+_CLASSES = {"GD_ERR_IO": FileError, "GD_ERR_FORMAT": FormatError,
+            "GD_ERR_UNSUPPORTED": FormatError, "GD_ERR_NOMEM": Error,
+            "GD_ERR_SINGULAR": Error, "GD_ERR_WORKSPACE": Error}
+_NAMES = {getattr(lib, n): n for n in dir(lib) if n.startswith("GD_ERR_") or n == "GD_OK"}
+
+
+def errbuf():
+    """A fresh error-message buffer for a library call."""
+    return ffi.new("char[]", ERR_SIZE)
+
+
+def check(status, err=None, what=None):
+    """Raise the Error subclass of a non-zero gdStatus with the library's
+    message (err buffer), or its status text when the buffer is empty."""
+    if status == lib.GD_OK:
+        return
+    name = _NAMES.get(status, "GD_ERR_ARG")
+    msg = ffi.string(err).decode("utf-8", "replace") if err is not None else ""
+    if not msg:
+        msg = ffi.string(lib.gd_status_str(status)).decode()
+    if what:
+        msg = f"{what}: {msg}"
+    raise _CLASSES.get(name, ArgumentError)(msg, name, int(status))
+
+
+def defaults(ctype, name):
+    """A new ctype* holding a copy of the library's default-settings global
+    `name` (copied as bytes: the struct may have members not declared here)."""
+    p, value = ffi.new(ctype + "*"), getattr(lib, name)
+    ffi.memmove(p, ffi.addressof(value), ffi.sizeof(ctype))
+    return p
+
+
+def text(p):
+    """A C string (NULL: "") as str."""
+    return ffi.string(p).decode("utf-8", "replace") if p != ffi.NULL else ""
+
+
+class _View:
+    """Exposes library memory to numpy (array interface) while keeping its
+    owner (a cffi object with a destructor) alive as the array's base."""
+
+    __slots__ = ("__array_interface__", "owner")
+
+    def __init__(self, ptr, shape, typestr, owner):
+        self.owner = owner
+        self.__array_interface__ = {
+            "data": (int(ffi.cast("uintptr_t", ptr)), False),
+            "shape": tuple(shape), "typestr": typestr, "version": 3}
+
+
+def view(ptr, shape, owner, typestr="<f8"):
+    """numpy array over n library-owned values at ptr (no copy); the array
+    keeps owner alive. A NULL pointer or zero size gives an empty array."""
+    if isinstance(shape, int):
+        shape = (shape,)
+    if ptr == ffi.NULL or 0 in shape:
+        return np.zeros(shape, dtype=np.dtype(typestr))
+    return np.asarray(_View(ptr, shape, typestr, owner))
+
+
+def as_doubles(x, name, n=None):
+    """x as a C-contiguous float64 numpy array (no copy when it already is)
+    and its cffi pointer. Raises ArgumentError for a shape that is not 1-D or
+    a length other than n."""
+    a = np.ascontiguousarray(x, dtype=np.float64)
+    if a.ndim == 0:
+        a = a.reshape(1)
+    if a.ndim != 1:
+        raise ArgumentError(f"{name}: expected a 1-D array, got shape {a.shape}")
+    if n is not None and a.shape[0] != n:
+        raise ArgumentError(f"{name}: expected {n} samples, got {a.shape[0]}")
+    return a, ffi.cast("double*", ffi.from_buffer(a))
+
+
+def path_bytes(p):
+    """A path (str, bytes or os.PathLike) as bytes for the library."""
+    import os
+    return os.fsencode(p)

@@ -1,0 +1,112 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Gyroscope gait analysis (include/gaitdyn/gyro/gait.h, gait_read.h)."""
+import numpy as np
+
+from ._ffi import ArgumentError, check, defaults, errbuf, ffi, lib, path_bytes, text
+
+_SIDES = {"left": 0, "right": 1}
+_SEGS = {"thigh": 0, "shank": 1, "foot": 2}
+_EVENT_NAMES = np.array(["HS", "TO", "MS"])
+
+EVENT_DTYPE = np.dtype([("time_s", "f8"), ("index", "i8"), ("type", "U2"), ("side", "U5")])
+STRIDE_DTYPE = np.dtype([
+    ("side", "U5"), ("hs_time_s", "f8"), ("to_time_s", "f8"), ("ms_time_s", "f8"),
+    ("next_hs_time_s", "f8"), ("stride_time_s", "f8"), ("stance_s", "f8"), ("swing_s", "f8"),
+    ("stance_pct", "f8"), ("swing_pct", "f8"), ("cadence_steps_min", "f8"),
+    ("step_time_s", "f8"), ("double_support_s", "f8"), ("double_support_pct", "f8"),
+    ("bout", "i4"), ("flags", "u4")])
+
+
+def _from_arrays(sensors, rate, t0, keep):
+    """gdGaitInput from {"left_shank": (n, 1..3) rad/s array, ...}."""
+    if not rate or not rate > 0:
+        raise ArgumentError("rate: the sampling rate in Hz (> 0) is required with arrays")
+    inp = ffi.new("gdGaitInput*")
+    n = None
+    for key, arr in sensors.items():
+        side, _, seg = key.partition("_")
+        if side not in _SIDES or seg not in _SEGS:
+            raise ArgumentError(f"sensor '{key}': expected {{left,right}}_{{thigh,shank,foot}}")
+        a = np.asarray(arr, dtype=np.float64)
+        if a.ndim == 1:
+            a = a[:, None]
+        if a.ndim != 2 or not 1 <= a.shape[1] <= 3:
+            raise ArgumentError(f"sensor '{key}': expected n x 1..3 rates (rad/s), got {a.shape}")
+        if n is None:
+            n = a.shape[0]
+        elif a.shape[0] != n:
+            raise ArgumentError(f"sensor '{key}': {a.shape[0]} samples, others have {n}")
+        full = np.zeros((n, 3))  # interleaved xyz, a missing axis holds zeros
+        full[:, :a.shape[1]] = a
+        keep.append(full)
+        i, j = _SIDES[side], _SEGS[seg]
+        inp.gyro[i][j] = ffi.cast("double*", ffi.from_buffer(full))
+        inp.naxes[i][j] = a.shape[1]
+    if n is None:
+        raise ArgumentError("no sensor given")
+    inp.n, inp.t0, inp.rate_hz = n, float(t0), float(rate)
+    return inp
+
+
+def gyro(recording, rate=None, t0=0.0, as_pandas=None):
+    """Gyroscope gait analysis (gd_gait_analyze): events, strides and
+    temporal parameters.
+
+    recording: a path (gyroscope CSV with {left,right}_{thigh,shank,foot}_
+    gyr_{x,y,z}_{dps|rad_s} columns, or an OpenSim .sto of IMU angular
+    velocities), or a dict {"left_shank": array, ...} of angular rates in
+    rad/s (n x 1..3, uniform samples) with rate (Hz) and t0 (s).
+
+    Returns a dict: events (time_s, index, type HS/TO/MS, side) and strides
+    (side, event times s, stride/stance/swing s and %, cadence steps/min,
+    step time and double support s/%, bout, flags) as numpy structured
+    arrays, or pandas DataFrames when pandas is importable (as_pandas None)
+    or as_pandas=True; n_bouts, n_turns, still_s (s) and rate_hz (Hz)."""
+    keep = []
+    rec = None
+    if isinstance(recording, dict):
+        inp = _from_arrays(recording, rate, t0, keep)
+    else:
+        rec = ffi.gc(ffi.new("gdGaitRecording*"), lib.gd_gait_recording_free)
+        opt = defaults("gdGaitReadOptions", "gd_gait_read_default_options")
+        if rate:
+            opt.rate_hz = float(rate)
+        err = errbuf()
+        check(lib.gd_gait_read(rec, path_bytes(recording), opt, err, len(err)), err)
+        inp = ffi.addressof(rec, "in")
+    res = ffi.gc(ffi.new("gdGaitResult*"), lib.gd_gait_free)
+    st = lib.gd_gait_analyze(res, inp, ffi.NULL)
+    check(st, None, "gyroscope analysis")
+    out = {"events": _events(res), "strides": _strides(res), "n_bouts": res.nbout,
+           "n_turns": res.n_turn, "still_s": res.still_s, "rate_hz": res.rate_hz}
+    if as_pandas or as_pandas is None:
+        try:
+            import pandas as pd
+            out["events"] = pd.DataFrame(out["events"])
+            out["strides"] = pd.DataFrame(out["strides"])
+        except ImportError:
+            if as_pandas:
+                raise
+    return out
+
+
+def _side(s):
+    return "left" if s == 0 else "right"
+
+
+def _events(res):
+    ev = np.zeros(res.nev, dtype=EVENT_DTYPE)
+    for i in range(res.nev):
+        e = res.ev[i]
+        ev[i] = (e.time, e.index, _EVENT_NAMES[e.type], _side(e.side))
+    return ev
+
+
+def _strides(res):
+    st = np.zeros(res.nst, dtype=STRIDE_DTYPE)
+    for i in range(res.nst):
+        s, t = res.st[i], res.tp[i]
+        st[i] = (_side(s.side), s.hs_time, s.to_time, s.ms_time, s.next_hs_time, t.stride_time,
+                 t.stance, t.swing, t.stance_pct, t.swing_pct, t.cadence, t.step_time,
+                 t.double_support, t.double_support_pct, s.bout, s.flags)
+    return st

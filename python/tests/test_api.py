@@ -1,0 +1,282 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The Python API against analytic cases and against the gaitdyn command's
+outputs on the shared data (same code path: bit-identical numbers)."""
+import json
+
+import numpy as np
+import pytest
+
+import gaitdyn
+from conftest import need
+
+DEG = np.pi / 180.0  # the library's GD_DEG (deg -> rad factor of gd_table_convert)
+
+
+def read_cli_csv(path):
+    return gaitdyn.read_table(path)
+
+
+# ---------------------------------------------------------------- models
+
+def test_paper_preset_constants():
+    m = gaitdyn.Model.preset("paper")
+    s, t = m.shank, m.thigh
+    # the paper's eq. 3.6 constants (preset.h): m2 a2² + I2, m2 l1 a2, m2 g a2
+    assert s.mass * s.com ** 2 == pytest.approx(0.0804, rel=1e-12)
+    assert s.mass * t.length * s.com == pytest.approx(0.2553, rel=1e-12)
+    assert m.g2 == pytest.approx(4.57168, rel=1e-12)
+    assert m.d22 == pytest.approx(0.0804 + 0.032, rel=1e-12)
+    assert m.h == pytest.approx(0.2553, rel=1e-12)
+    assert m.source == "paper" and m.gravity == 9.81
+
+
+def test_anthropometry_default_is_winter75():
+    a, b = gaitdyn.Model.from_anthropometry(), gaitdyn.Model.preset("winter75")
+    assert a.thigh == b.thigh and a.shank == b.shank
+    # Winter 2009: thigh 0.100 M, foot + leg 0.061 M; thigh 0.245 H
+    assert a.thigh.mass == pytest.approx(7.5) and a.shank.mass == pytest.approx(0.061 * 75)
+    assert a.thigh.length == pytest.approx(0.245 * 1.75)
+
+
+def test_model_json_roundtrip_and_cli(cli, tmp_path):
+    m = gaitdyn.Model.from_anthropometry(mass=68, height=1.72, sex="f", table="deleva")
+    back = gaitdyn.Model.from_json_text(m.to_json())
+    assert back.thigh == m.thigh and back.shank == m.shank  # bit for bit
+    cli("model", "--mass", 68, "--height", 1.72, "--anthro", "deleva", "--sex", "f",
+        "-o", tmp_path / "leg.json")
+    c = gaitdyn.Model.from_json(tmp_path / "leg.json")
+    assert c.thigh == m.thigh and c.shank == m.shank
+    assert m.to_dict()["thigh"]["mass_kg"] == m.thigh.mass
+
+
+def test_model_errors(tmp_path):
+    with pytest.raises(gaitdyn.ArgumentError, match="paper"):
+        gaitdyn.Model.preset("nonesuch")  # the message lists the presets
+    with pytest.raises(gaitdyn.ArgumentError, match="mass"):
+        gaitdyn.Model.from_anthropometry(mass=-1)
+    with pytest.raises(gaitdyn.FileError, match="nonesuch.json"):
+        gaitdyn.Model.from_json(tmp_path / "nonesuch.json")
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"thigh": {"mass_kg": 1}}')
+    with pytest.raises(gaitdyn.FormatError, match="bad.json"):
+        gaitdyn.Model.from_json(bad)
+    with pytest.raises(gaitdyn.FormatError, match=r"x.json:1:\d+"):
+        gaitdyn.Model.from_json_text("{", "x.json")
+
+
+# ---------------------------------------------------------------- inverse
+
+def test_inverse_static_leg_is_gravity():
+    """A still leg (constant angles, no filter): the torques hold gravity,
+    G = [g1 sin θt, g2 sin θs] (docs/conventions.md §3) and nothing else."""
+    m = gaitdyn.Model.preset("paper")
+    n, qt, qs = 50, 0.3, 0.4
+    r = gaitdyn.inverse(m, np.full(n, qt), np.full(n, qs), rate=100.0, cutoff_hz=0)
+    # the time base n/100 s is uniform to rounding: accelerations ~1e-13 rad/s²
+    assert np.abs(r["thigh_acc_rad_s2"]).max() < 1e-9 and np.abs(r["shank_vel_rad_s"]).max() < 1e-9
+    # generalised forces Γ = G; τk = Γ2, T1 = Γ1 − Γ2 (docs/conventions.md §4)
+    g1, g2 = m.g1 * np.sin(qt), m.g2 * np.sin(qs)
+    assert np.allclose(r["knee_torque_Nm"], g2, rtol=0, atol=1e-9)
+    assert np.allclose(r["hip_torque_Nm"], g1 - g2, rtol=0, atol=1e-9)
+    assert np.allclose(r["time_s"], np.arange(n) / 100.0)
+    assert r["rate_hz"] == pytest.approx(100.0)
+
+
+def test_inverse_zero_copy_and_conversion():
+    m = gaitdyn.Model.preset("paper")
+    t = np.arange(200) / 100.0
+    qt, qs = 0.3 * np.sin(2 * np.pi * t), 0.5 * np.sin(2 * np.pi * t + 1)
+    r = gaitdyn.inverse(m, qt, qs, time=t)
+    # outputs are views of the library's result (base = the owner), kept alive
+    assert not r["hip_torque_Nm"].flags.owndata
+    h = r["hip_torque_Nm"]
+    del r
+    assert np.isfinite(h).all()
+    # float32 and strided inputs are converted once, same result as float64
+    r32 = gaitdyn.inverse(m, qt.astype(np.float32), qs.astype(np.float32), time=t)
+    r64 = gaitdyn.inverse(m, qt.astype(np.float32).astype(np.float64),
+                          qs.astype(np.float32).astype(np.float64), time=t)
+    assert np.array_equal(r32["knee_torque_Nm"], r64["knee_torque_Nm"])
+    q2 = np.stack([qt, qt])[:, ::1][0]
+    rs = gaitdyn.inverse(m, np.repeat(qt, 2)[::2], qs, time=t)
+    assert np.array_equal(rs["hip_torque_Nm"], gaitdyn.inverse(m, q2, qs, time=t)["hip_torque_Nm"])
+
+
+def test_inverse_errors():
+    m = gaitdyn.Model.preset("paper")
+    q = np.zeros(20)
+    with pytest.raises(gaitdyn.ArgumentError, match="at least 5"):
+        gaitdyn.inverse(m, q[:3], q[:3], rate=100)
+    bad = q.copy()
+    bad[7] = np.nan
+    with pytest.raises(gaitdyn.ArgumentError, match="sample 7"):
+        gaitdyn.inverse(m, bad, q, rate=100)
+    with pytest.raises(gaitdyn.ArgumentError, match="20 samples, got 19"):
+        gaitdyn.inverse(m, q, q[:19], rate=100)
+    with pytest.raises(gaitdyn.ArgumentError, match="time"):
+        gaitdyn.inverse(m, q, q, time=np.zeros(20))
+    with pytest.raises(gaitdyn.ArgumentError, match="rate"):
+        gaitdyn.inverse(m, q, q)
+    with pytest.raises(gaitdyn.ArgumentError, match="half the sampling rate"):
+        gaitdyn.inverse(m, q, q, rate=10, cutoff_hz=6)
+    with pytest.raises(gaitdyn.ArgumentError, match="1-D"):
+        gaitdyn.inverse(m, np.zeros((4, 5)), q, rate=100)
+    with pytest.raises(gaitdyn.ArgumentError, match="Model"):
+        gaitdyn.inverse("paper", q, q, rate=100)
+
+
+def test_inverse_opensim_equals_cli(data, cli, tmp_path):
+    """subject01's IK file, left leg: the API on the table read by
+    read_table gives the CLI's numbers bit for bit (same code path)."""
+    ik = need(data / "opensim-gait2354-subject01/OutputReference/subject01_walk1_ik.mot")
+    cli("inverse", "--mass", 72.6, "--height", 1.80, ik, "--side", "l", "-o", tmp_path / "l.csv")
+    ref = read_cli_csv(tmp_path / "l.csv")
+    t = gaitdyn.read_table(ik)
+    assert t.meta.get("inDegrees") == "yes"
+    m = gaitdyn.Model.from_anthropometry(mass=72.6, height=1.80)
+    r = gaitdyn.inverse(m, t["hip_flexion_l"] * DEG, -(t["knee_angle_l"] * DEG),
+                        time=t["time"], joints=True, pelvis_tilt=t["pelvis_tilt"] * DEG)
+    for k in ("time_s", "hip_torque_Nm", "knee_torque_Nm"):
+        assert np.array_equal(r[k], ref[k]), k
+    assert len(r["time_s"]) == 73
+
+
+# ---------------------------------------------------------------- tables and C3D
+
+def test_read_table_trc_equals_cli_convert(data, cli, tmp_path):
+    trc = need(data / "opensim-gait2354-subject01/subject01_walk1.trc")
+    cli("convert", trc, "-o", tmp_path / "w.csv")
+    a, b = gaitdyn.read_table(trc), gaitdyn.read_table(tmp_path / "w.csv")
+    assert a.nrows == b.nrows > 100 and a.names == b.names
+    for k in a.names:
+        assert np.array_equal(a[k], b[k], equal_nan=True), k
+    assert a.units == b.units and any(u == "mm" for u in a.units.values())
+
+
+def test_read_c3d_equals_cli_convert(data, cli, tmp_path):
+    c3d = need(data / "c3d-org-samples/sample_03/gait-pig.c3d")
+    cli("convert", c3d, "-o", tmp_path / "pig.csv")
+    c, ref = gaitdyn.read_c3d(c3d), gaitdyn.read_table(tmp_path / "pig.csv", empty_nan=True)
+    assert c.points.nrows == 142 and c.points.names == ref.names
+    for k in ref.names:
+        assert np.array_equal(c.points[k], ref[k], equal_nan=True), k
+    assert c.point_rate > 0 and c.analog.shape[1] == len(c.analog_labels) > 0
+    assert c.analog.shape[0] == c.points.nrows * round(c.analog_rate / c.point_rate)
+    assert any(lab == "Foot Strike" for lab, _, _ in c.events)
+    assert np.isfinite(c.analog).all()
+
+
+def test_reader_errors(tmp_path):
+    with pytest.raises(gaitdyn.FileError, match="absent.csv"):
+        gaitdyn.read_table(tmp_path / "absent.csv")
+    f = tmp_path / "ragged.csv"
+    f.write_text("time_s,a\n0,1\n1\n")
+    with pytest.raises(gaitdyn.FormatError, match="ragged.csv:3"):
+        gaitdyn.read_table(f)
+    b = tmp_path / "bin.c3d"
+    b.write_bytes(bytes(range(256)) * 4)
+    with pytest.raises(gaitdyn.Error, match="bin.c3d"):
+        gaitdyn.read_c3d(b)
+    with pytest.raises(gaitdyn.FormatError, match="x.xyz|unknown|extension"):
+        (tmp_path / "x.xyz").write_text("1")
+        gaitdyn.read_table(tmp_path / "x.xyz")
+
+
+# ---------------------------------------------------------------- gyroscopes
+
+def _gaitmap_feet(data, tmp_path):
+    src = need(data / "gaitmap-foot-imu-mocap-5047/imu_sample_not_rotated.csv")
+    rows = np.genfromtxt(src, delimiter=",", skip_header=2)
+    names = ["left_foot_acc_x_m_s2", "left_foot_acc_y_m_s2", "left_foot_acc_z_m_s2",
+             "left_foot_gyr_x_dps", "left_foot_gyr_y_dps", "left_foot_gyr_z_dps",
+             "right_foot_acc_x_m_s2", "right_foot_acc_y_m_s2", "right_foot_acc_z_m_s2",
+             "right_foot_gyr_x_dps", "right_foot_gyr_y_dps", "right_foot_gyr_z_dps"]
+    path = tmp_path / "feet.csv"
+    with open(path, "w") as f:
+        f.write("time_s," + ",".join(names) + "\n")
+        for r in rows:
+            f.write("%.6f," % (r[0] / 204.8) + ",".join(repr(v) for v in r[1:13]) + "\n")
+    return path, rows
+
+
+def test_gyro_equals_cli(data, cli, tmp_path):
+    feet, rows = _gaitmap_feet(data, tmp_path)
+    cli("gyro", feet, "-o", tmp_path / "strides.csv", "--events", tmp_path / "events.csv")
+    g = gaitdyn.gyro(feet, as_pandas=False)
+    ref = np.genfromtxt(tmp_path / "events.csv", delimiter=",", names=True, dtype=None,
+                        encoding="utf-8", comments="#")
+    assert len(g["events"]) == len(ref) > 20
+    assert np.allclose(g["events"]["time_s"], ref[ref.dtype.names[0]], atol=6e-5)  # CSV: 4 decimals
+    assert list(g["events"]["type"]) == list(ref["event"])
+    assert list(g["events"]["side"]) == list(ref["side"])
+    # the same recording as arrays (rad/s) + rate: the same events
+    w = {s: rows[:, c:c + 3] * DEG for s, c in (("left_foot", 4), ("right_foot", 10))}
+    ga = gaitdyn.gyro(w, rate=204.8, as_pandas=False)
+    assert len(ga["events"]) == len(g["events"])
+    assert np.allclose(ga["events"]["time_s"], g["events"]["time_s"], atol=0.02)
+    st = g["strides"]
+    assert 0.9 < np.median(st["stride_time_s"]) < 1.3  # walking (the turn strides are longer)
+
+
+def test_gyro_errors(tmp_path):
+    with pytest.raises(gaitdyn.ArgumentError, match="rate"):
+        gaitdyn.gyro({"left_shank": np.zeros(1000)})
+    with pytest.raises(gaitdyn.ArgumentError, match="left_hand"):
+        gaitdyn.gyro({"left_hand": np.zeros(1000)}, rate=100)
+    with pytest.raises(gaitdyn.ArgumentError, match="walking|mid-swing|no "):
+        gaitdyn.gyro({"left_shank": np.zeros((1000, 3))}, rate=100)
+    f = tmp_path / "g.csv"
+    f.write_text("time_s,left_shank_gyr_z_rpm\n0,1\n0.01,2\n")
+    with pytest.raises(gaitdyn.Error, match="rpm"):
+        gaitdyn.gyro(f)
+
+
+# ---------------------------------------------------------------- analyze and kinetics
+
+def test_analyze_equals_cli(data, cli, tmp_path):
+    """subject01's IK file with its forces (strides from the contacts)."""
+    d = data / "opensim-gait2354-subject01"
+    ik = need(d / "OutputReference/subject01_walk1_ik.mot")
+    grf = need(d / "subject01_walk1_grf.xml")
+    cli("analyze", "-q", "--no-report", ik, "--grf", grf, "--mass", 72.6, "--height", 1.80,
+        "-o", tmp_path / "cli")
+    r = gaitdyn.analyze([ik], tmp_path / "py", mass=72.6, height=1.80, grf=grf)
+    assert r["n_inputs"] == 1 and r["n_strides"]["left"] >= 1 and r["n_strides"]["right"] >= 1
+    csvs = sorted(p.name for p in (tmp_path / "cli").glob("*.csv"))
+    assert sorted(p.name for p in (tmp_path / "py").glob("*.csv")) == csvs
+    assert "timeseries.csv" in csvs and "strides.csv" in csvs
+    for f in csvs:
+        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f
+    with open(tmp_path / "cli" / "summary.json") as f:
+        ref = json.load(f)
+    assert r["summary"]["legs"] == ref["legs"]
+
+
+def test_analyze_errors(tmp_path):
+    f = tmp_path / "bad.csv"
+    f.write_text("time_s,hip_flexion_deg,knee_flexion_deg\n0,1,nan\n")
+    with pytest.raises(gaitdyn.Error, match="bad.csv"):
+        gaitdyn.analyze([f], tmp_path / "out")
+    with pytest.raises(gaitdyn.ArgumentError, match="age_group"):
+        gaitdyn.analyze([f], tmp_path / "out", age_group="40")
+
+
+def test_kinetics_equals_cli(data, cli, tmp_path):
+    """GTK subject 7: markers and the table's own force-plate columns through
+    the three-segment model; the CLI writes the valid stretch with 17
+    digits, so the numbers must agree bit for bit."""
+    raw = need(data / "gtk-leg2d-treadmill-subject7/rawdata.txt")
+    cli("inverse", "--mass", 77, raw, "-o", tmp_path / "k.csv")
+    ref = gaitdyn.read_table(tmp_path / "k.csv", empty_nan=True)
+    k = gaitdyn.kinetics(raw, body_mass=77)
+    sl = slice(k["first"], k["last"] + 1)
+    assert ref.nrows == k["last"] - k["first"] + 1 == 301
+    assert np.array_equal(k["time_s"][sl], ref["time_s"])
+    for j, name in (("hip", "hip_flexion"), ("knee", "knee_flexion"),
+                    ("ankle", "ankle_plantarflexion")):
+        assert np.array_equal(k[f"{j}_moment_Nm"][sl], ref[f"{name}_moment_Nm"]), j
+        assert np.array_equal(k[f"{j}_power_W_kg"][sl], ref[f"{name}_power_W_per_kg"]), j
+    assert np.array_equal(k["contact"][sl], ref["contact"])
+    assert k["contact"][sl].sum() == 199
+    with pytest.raises(gaitdyn.ArgumentError, match="body_mass"):
+        gaitdyn.kinetics(raw)
