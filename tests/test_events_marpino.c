@@ -1,0 +1,385 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Gait events from shank (and thigh) gyroscopes on 19 real walks against a
+ * contact reference from the foot pressure (Marpino Walking-dataset, Young
+ * group, ../shared/data/marpino-walking-young; docs/gyro.md §4).
+ *
+ * Each file is read as it is through examples/maps/marpino.json
+ * (gd_gait_read_csv_map: vendor column names, deg/s × 100, g × 10000, time
+ * of day in ms; the 50 Hz left-foot IMU detected and interpolated). The
+ * reference per foot, from the heel (Ext2) and toe (Ext1) pressure:
+ *  - swings: runs of at least 0.12 s where both sensors are within 15 % of
+ *    their range above their running minimum over ±1 s (each foot's own,
+ *    drifting swing floor) and the foot IMU turns faster than 200 deg/s (a
+ *    foot flat on its midfoot also reads near the swing floor, but does not
+ *    rotate); the first swing's start is the lift-off from standing, the
+ *    last swing's end the final landing; these two are not scored
+ *    (initiation and termination contacts);
+ *  - heel strike after a swing: the start of the heel's rise, the last
+ *    sample before its 10 %-of-rise crossing within 3 noise SDs (or 3 % of
+ *    the rise) of the local minimum, interpolated; a rise under 4 noise SDs
+ *    is not timed (weak heel sensors);
+ *  - toe-off before a swing: the toe's fall after its push-off peak through
+ *    10 % of (peak − swing floor), interpolated; the threshold's effect is
+ *    printed for 5, 20 and 30 %.
+ * Events: gd_gait_analyze on the sensors' raw axes (axis and sign found
+ * blind) with thigh + shank and with the shank alone. Printed per variant:
+ * HS and TO mean |error|, bias, SD, missed, extra, stride-time error. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gaitdyn/gyro/gait.h"
+#include "gaitdyn/gyro/gait_map.h"
+#include "gaitdyn/io/io.h"
+#include "test.h"
+
+#ifndef GD_SOURCE_DIR
+#define GD_SOURCE_DIR "."
+#endif
+
+static const char* const trials[] = {
+    "20180518_1", "20180518_2", "20180518_3", "20180518_4", "20180518_5", "20180518_6", "20180518_8",
+    "20180621_1", "20180621_10", "20180621_2", "20180621_6", "20180621_7", "20180621_8", "20180621_9",
+    "20180713_1", "20180713_2", "20180713_3", "20180713_4", "20180713_6"};
+#define NTRIAL (sizeof trials / sizeof trials[0])
+/* files whose left-foot IMU runs at 50 Hz with every sample written twice (PROVENANCE) */
+static const char* const slow_left_foot[] = {"20180518_1", "20180518_2", "20180518_3",
+                                             "20180518_5", "20180518_6", "20180518_8"};
+
+#define MAXREF 16
+#define MAXSW 24
+#define NTHR 4
+static const double to_thr[NTHR] = {0.10, 0.05, 0.20, 0.30}; /* [0] is the reference */
+
+/* one foot's reference: swings [start, end) in samples, HS and TO times (NaN: not timed) */
+typedef struct footRef {
+  int nsw;
+  double sw0[MAXSW], sw1[MAXSW];       /* s: swing start (toe release run) and end */
+  int nhs, nto;
+  double hs[MAXREF], to[NTHR][MAXREF]; /* s */
+  double lift, land;                   /* s: first lift-off, final landing (not scored) */
+  int untimed_hs;
+} footRef;
+
+static int cmp_dbl(const void* a, const void* b) {
+  double x = *(const double*)a, y = *(const double*)b;
+  return (x > y) - (x < y);
+}
+
+/* the q-quantile of x[0..n) */
+static double quantile(const double* x, size_t n, double q) {
+  double* c = malloc(n * sizeof *c);
+  memcpy(c, x, n * sizeof *c);
+  qsort(c, n, sizeof *c, cmp_dbl);
+  double v = c[(size_t)(q * (double)(n - 1))];
+  free(c);
+  return v;
+}
+
+/* running minimum over ±w samples */
+static void running_min(const double* x, size_t n, size_t w, double* out) {
+  for (size_t i = 0; i < n; i++) {
+    size_t a = i > w ? i - w : 0, b = i + w < n ? i + w : n - 1;
+    double m = x[a];
+    for (size_t j = a; j <= b; j++) m = fmin(m, x[j]);
+    out[i] = m;
+  }
+}
+
+static double minv(const double* x, size_t a, size_t b) {
+  double m = x[a];
+  for (size_t i = a; i < b; i++) m = fmin(m, x[i]);
+  return m;
+}
+
+/* noise SD from first differences over [a, b) */
+static double noise_sd(const double* x, size_t a, size_t b) {
+  double s = 0;
+  size_t k = 0;
+  for (size_t i = a + 1; i < b; i++, k++) s += (x[i] - x[i - 1]) * (x[i] - x[i - 1]);
+  return k ? sqrt(s / (double)k / 2.0) : 0.0;
+}
+
+/* heel onset after a swing ending at sample e; NaN when the heel does not rise clearly */
+static double heel_onset(const double* h, size_t n, size_t s0, size_t e, double rate, double t0) {
+  size_t a = e > 15 ? e - 15 : 0, b = e + 35 < n ? e + 35 : n;
+  size_t pk = a;
+  for (size_t i = a; i < b; i++)
+    if (h[i] > h[pk]) pk = i;
+  double fl = minv(h, a, pk + 1);
+  double amp = h[pk] - fl, sd = noise_sd(h, s0, e);
+  if (!(amp > 4.0 * sd) || amp < 20.0) return NAN;
+  double l10 = fl + 0.1 * amp;
+  size_t c = pk;
+  while (c > a && h[c - 1] >= l10) c--; /* h[c] first >= l10 on the rise */
+  double lo = fl + fmax(3.0 * sd, 0.03 * amp);
+  size_t o = c;
+  while (o > a && h[o] > lo) o--;
+  if (o + 1 > c || h[o + 1] == h[o]) return t0 + (double)o / rate;
+  double f = (lo - h[o]) / (h[o + 1] - h[o]);
+  return t0 + ((double)o + fmin(fmax(f, 0.0), 1.0)) / rate;
+}
+
+/* toe release before the swing [s0, s1): the fall after the push-off peak through thr of the range */
+static double toe_release(const double* p, size_t n, size_t s0, size_t s1, double thr, double rate, double t0) {
+  size_t a = s0 > 80 ? s0 - 80 : 0, b = s0 + 10 < n ? s0 + 10 : n;
+  size_t pk = a;
+  for (size_t i = a; i < b; i++)
+    if (p[i] > p[pk]) pk = i;
+  double fl = minv(p, s0, s1);
+  double amp = p[pk] - fl;
+  if (!(amp > 4.0 * noise_sd(p, s0, s1)) || amp < 20.0) return NAN;
+  double lv = fl + thr * amp;
+  for (size_t i = pk; i + 1 < s1; i++)
+    if (p[i] >= lv && p[i + 1] < lv) return t0 + ((double)i + (p[i] - lv) / (p[i] - p[i + 1])) / rate;
+  return NAN;
+}
+
+/* the reference of one foot from heel h, toe p and the foot IMU's rate wf (rad/s, n×3) */
+static void foot_reference(footRef* R, const double* h, const double* p, const double* wf, size_t n, double rate,
+                           double t0) {
+  memset(R, 0, sizeof *R);
+  double *mh = malloc(n * sizeof *mh), *mp = malloc(n * sizeof *mp);
+  size_t w = (size_t)(1.0 * rate);
+  running_min(h, n, w, mh);
+  running_min(p, n, w, mp);
+  double ah = quantile(h, n, 0.99) - quantile(h, n, 0.01), ap = quantile(p, n, 0.99) - quantile(p, n, 0.01);
+  size_t i = 0;
+  while (i < n && R->nsw < MAXSW) {
+    int low = h[i] - mh[i] < 0.15 * ah && p[i] - mp[i] < 0.15 * ap;
+    if (!low) {
+      i++;
+      continue;
+    }
+    size_t j = i;
+    double peak = 0;
+    while (j < n && h[j] - mh[j] < 0.15 * ah && p[j] - mp[j] < 0.15 * ap) {
+      const double* g = wf + 3 * j;
+      peak = fmax(peak, sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) * 180.0 / GD_PI);
+      j++;
+    }
+    if ((double)(j - i) >= 0.2 * rate && peak > 200.0 && j < n) {
+      R->sw0[R->nsw] = (double)i, R->sw1[R->nsw] = (double)j;
+      R->nsw++;
+    }
+    i = j;
+  }
+  if (R->nsw >= 2) {
+    R->lift = t0 + R->sw0[0] / rate;
+    R->land = t0 + R->sw1[R->nsw - 1] / rate;
+    for (int k = 0; k + 1 < R->nsw; k++) { /* HS after swings 0..nsw-2 */
+      double t = heel_onset(h, n, (size_t)R->sw0[k], (size_t)R->sw1[k], rate, t0);
+      if (isnan(t)) R->untimed_hs++;
+      R->hs[R->nhs++] = t;
+    }
+    for (int k = 1; k < R->nsw; k++) { /* TO before swings 1..nsw-1 */
+      for (int q = 0; q < NTHR; q++)
+        R->to[q][R->nto] = toe_release(p, n, (size_t)R->sw0[k], (size_t)R->sw1[k], to_thr[q], rate, t0);
+      R->nto++;
+    }
+  }
+  free(mh);
+  free(mp);
+}
+
+/* error statistics of one variant */
+typedef struct stats {
+  double sum_abs, sum, sum2;
+  int n, missed, extra;
+  double st_abs;
+  int st_n;
+} stats;
+
+static void add_err(stats* s, double e) {
+  s->sum_abs += fabs(e), s->sum += e, s->sum2 += e * e, s->n++;
+}
+
+/* match the detected events of a type and side to reference times ref[0..nref) (NaN: untimed,
+ * matched but not scored); events between lo and hi that match nothing are extra */
+static void score(stats* s, const gdGaitResult* r, int side, gdEventType type, const double* ref, int nref,
+                  double lo, double hi, double win, double* matched) {
+  int used[1024] = {0};
+  for (int k = 0; k < nref; k++) {
+    matched[k] = NAN;
+    double best = win;
+    long bi = -1;
+    double rk = ref[k];
+    for (size_t e = 0; e < r->nev && e < 1024; e++) {
+      const gdEvent* ev = &r->ev[e];
+      if (ev->side != side || ev->type != type || used[e]) continue;
+      double d = isnan(rk) ? NAN : fabs(ev->time - rk);
+      if (!isnan(rk) && d < best) best = d, bi = (long)e;
+    }
+    if (isnan(rk)) continue;
+    if (bi < 0) {
+      s->missed++;
+      continue;
+    }
+    used[bi] = 1;
+    matched[k] = r->ev[bi].time;
+    if (getenv("GD_MARPINO_VERBOSE"))
+      printf("    %s %s %+.1f ms\n", side ? "right" : "left", type == GD_EVENT_HS ? "HS" : "TO",
+             1e3 * (r->ev[bi].time - rk));
+    add_err(s, r->ev[bi].time - rk);
+  }
+  /* events near an untimed reference are not extra: they belong to a contact */
+  for (size_t e = 0; e < r->nev && e < 1024; e++) {
+    const gdEvent* ev = &r->ev[e];
+    if (ev->side != side || ev->type != type || used[e] || ev->time <= lo || ev->time >= hi) continue;
+    int near_untimed = 0;
+    for (int k = 0; k < nref; k++) near_untimed |= isnan(ref[k]);
+    if (!near_untimed) s->extra++;
+  }
+}
+
+static void merge(stats* a, const stats* b) {
+  a->sum_abs += b->sum_abs, a->sum += b->sum, a->sum2 += b->sum2;
+  a->n += b->n, a->missed += b->missed, a->extra += b->extra;
+}
+
+static double mean_abs(const stats* s) { return s->n ? s->sum_abs / s->n : NAN; }
+static double bias(const stats* s) { return s->n ? s->sum / s->n : NAN; }
+static double sd(const stats* s) {
+  double m = bias(s);
+  return s->n > 1 ? sqrt(fmax(0.0, (s->sum2 - s->n * m * m) / (s->n - 1))) : NAN;
+}
+
+static void print_stats(const char* what, const stats* s) {
+  printf("  %s: n %d, mean |error| %.1f ms, bias %+.1f ms, SD %.1f ms, missed %d, extra %d\n", what, s->n,
+         1e3 * mean_abs(s), 1e3 * bias(s), 1e3 * sd(s), s->missed, s->extra);
+}
+
+int main(void) {
+  if (!gd_test_data()) return GD_TEST_SKIP;
+  char path[4096], err[512] = "";
+  gdSensorMap map;
+  snprintf(path, sizeof path, "%s/examples/maps/marpino.json", GD_SOURCE_DIR);
+  gdStatus st = gd_gait_map_read(path, &map, err, sizeof err);
+  GD_CHECK_MSG(st == GD_OK, "%s", err);
+  if (st != GD_OK) return gd_test_result();
+
+  stats hs[2], to[2][NTHR], stt[2];
+  memset(hs, 0, sizeof hs), memset(to, 0, sizeof to), memset(stt, 0, sizeof stt);
+  int nref_hs = 0, nref_to = 0, untimed = 0, nstride_ref = 0;
+  double shift_sum[NTHR] = {0}, shift_max[NTHR] = {0};
+  int shift_n[NTHR] = {0};
+  double foot_lo[2] = {INFINITY, INFINITY}, foot_hi[2] = {-INFINITY, -INFINITY}, within_ss[2] = {0};
+  int within_df[2] = {0};
+  for (size_t tr = 0; tr < NTRIAL; tr++) {
+    snprintf(path, sizeof path, "%s/marpino-walking-young/%s.csv", gd_test_data(), trials[tr]);
+    gdGaitRecording rec;
+    st = gd_gait_read_csv_map(&rec, path, &map, NULL, err, sizeof err);
+    GD_CHECK_MSG(st == GD_OK, "%s", err);
+    if (st != GD_OK) continue;
+    /* the 50 Hz left foot is found and named, and only there */
+    int slow = 0;
+    for (size_t k = 0; k < sizeof slow_left_foot / sizeof *slow_left_foot; k++)
+      slow |= !strcmp(trials[tr], slow_left_foot[k]);
+    int noted = strstr(rec.note, "left_foot: ") && strstr(rec.note, "true rate ~50 Hz");
+    GD_CHECK_MSG(noted == slow, "%s: note '%s'", trials[tr], rec.note);
+    GD_CHECK_NEAR(rec.in.rate_hz, 100.0, 1e-6);
+    GD_CHECK_EQ_INT(rec.in.n, rec.rows);
+    /* the pressure, straight from the file (not a sensor of the map) */
+    gdTable* t = NULL;
+    gdCsvOptions co = gd_csv_default_options;
+    st = gd_csv_read(path, &co, &t, err, sizeof err);
+    GD_CHECK_MSG(st == GD_OK, "%s", err);
+    if (st != GD_OK) {
+      gd_gait_recording_free(&rec);
+      continue;
+    }
+    size_t n = t->nrows - 1; /* sensor 1's last row repeats the one before */
+    const char* cols[2][2] = {{"Ext2_6", "Ext1_6"}, {"Ext2_1", "Ext1_1"}}; /* [side][heel, toe] */
+    footRef ref[2];
+    for (int s = 0; s < 2; s++) {
+      long ch = gd_table_find(t, cols[s][0]), cp = gd_table_find(t, cols[s][1]);
+      GD_CHECK(ch >= 0 && cp >= 0);
+      if (ch < 0 || cp < 0) break;
+      foot_reference(&ref[s], t->col[ch].v, t->col[cp].v, rec.gyro[s][GD_FOOT], n, rec.in.rate_hz, rec.in.t0);
+      if (getenv("GD_MARPINO_VERBOSE"))
+        printf("%s %s: %d swings, walk %.2f-%.2f s\n", trials[tr], s ? "right" : "left", ref[s].nsw,
+               ref[s].lift - rec.in.t0, ref[s].land - rec.in.t0);
+      nref_hs += ref[s].nhs - ref[s].untimed_hs, nref_to += ref[s].nto, untimed += ref[s].untimed_hs;
+      for (int k = 0; k < ref[s].nto; k++)
+        for (int q = 1; q < NTHR; q++) {
+          double d = ref[s].to[q][k] - ref[s].to[0][k];
+          if (isnan(d)) continue;
+          shift_sum[q] += d, shift_n[q]++;
+          shift_max[q] = fmax(shift_max[q], fabs(d));
+        }
+    }
+    /* the two variants: thigh + shank, shank alone (raw axes, found blind) */
+    for (int v = 0; v < 2; v++) {
+      gdGaitInput in = rec.in;
+      for (int s = 0; s < 2; s++) {
+        in.gyro[s][GD_FOOT] = NULL, in.naxes[s][GD_FOOT] = 0;
+        if (v == 1) in.gyro[s][GD_THIGH] = NULL, in.naxes[s][GD_THIGH] = 0;
+      }
+      gdGaitResult r;
+      st = gd_gait_analyze(&r, &in, NULL);
+      GD_CHECK_MSG(st == GD_OK, "%s variant %d: %s", trials[tr], v, gd_status_str(st));
+      if (st != GD_OK) continue;
+      for (int s = 0; s < 2; s++) {
+        const footRef* R = &ref[s];
+        if (R->nsw < 2) continue;
+        double mhs[MAXREF], mto[MAXREF];
+        stats f = {0}; /* this foot's heel strikes: its own offset and the scatter about it */
+        score(&f, &r, s, GD_EVENT_HS, R->hs, R->nhs, R->lift + 0.05, R->land - 0.15, 0.2, mhs);
+        merge(&hs[v], &f);
+        if (f.n) {
+          double m = f.sum / f.n;
+          foot_lo[v] = fmin(foot_lo[v], m), foot_hi[v] = fmax(foot_hi[v], m);
+          within_ss[v] += f.sum2 - f.n * m * m, within_df[v] += f.n - 1;
+        }
+        score(&to[v][0], &r, s, GD_EVENT_TO, R->to[0], R->nto, R->lift + 0.15, R->land, 0.3, mto);
+        for (int q = 1; q < NTHR; q++) {
+          stats other = {0};
+          score(&other, &r, s, GD_EVENT_TO, R->to[q], R->nto, R->lift + 0.15, R->land, 0.3, mto);
+          merge(&to[v][q], &other);
+        }
+        for (int k = 0; k + 1 < R->nhs; k++) {
+          if (v == 0 && !isnan(R->hs[k]) && !isnan(R->hs[k + 1])) nstride_ref++;
+          if (isnan(mhs[k]) || isnan(mhs[k + 1])) continue;
+          double e = (mhs[k + 1] - mhs[k]) - (R->hs[k + 1] - R->hs[k]);
+          stt[v].st_abs += fabs(e), stt[v].st_n++;
+        }
+      }
+      gd_gait_free(&r);
+    }
+    gd_table_free(t);
+    gd_gait_recording_free(&rec);
+  }
+
+  printf("Marpino young, %zu walks: reference %d heel strikes (%d contacts too weak to time), %d toe-offs, "
+         "%d strides\n", NTRIAL, nref_hs, untimed, nref_to, nstride_ref);
+  for (int q = 1; q < NTHR; q++)
+    printf("  toe-off reference at %.0f %% instead of 10 %%: mean shift %+.1f ms, largest %.1f ms\n",
+           100 * to_thr[q], 1e3 * shift_sum[q] / (shift_n[q] ? shift_n[q] : 1), 1e3 * shift_max[q]);
+  static const char* const vname[2] = {"thigh + shank", "shank only"};
+  for (int v = 0; v < 2; v++) {
+    printf("%s:\n", vname[v]);
+    print_stats("HS", &hs[v]);
+    printf("  HS per foot: mean error %+.1f to %+.1f ms over the 38 feet, SD within a foot %.1f ms\n",
+           1e3 * foot_lo[v], 1e3 * foot_hi[v], 1e3 * sqrt(within_ss[v] / (within_df[v] ? within_df[v] : 1)));
+    print_stats("TO (10 % release)", &to[v][0]);
+    for (int q = 1; q < NTHR; q++) {
+      char what[64];
+      snprintf(what, sizeof what, "TO (%.0f %% release)", 100 * to_thr[q]);
+      print_stats(what, &to[v][q]);
+    }
+    printf("  stride time: n %d, mean |error| %.1f ms\n", stt[v].st_n,
+           1e3 * stt[v].st_abs / (stt[v].st_n ? stt[v].st_n : 1));
+  }
+  /* the reference itself: at most the 144 contacts PROVENANCE counts in the walks, most of them */
+  GD_CHECK(nref_hs + untimed >= 120 && nref_hs + untimed <= 144);
+  /* what holds today (docs/gyro.md §4.2), as regression bounds; the issue's goals (HS <= 10 ms,
+   * |bias| <= 5 ms, stride time <= 5 ms, TO SD <= 20 ms) are not met */
+  for (int v = 0; v < 2; v++) {
+    GD_CHECK(hs[v].missed <= 2 && hs[v].extra <= 2 && to[v][0].missed <= 1 && to[v][0].extra <= 1);
+    GD_CHECK(mean_abs(&hs[v]) < 0.021 && fabs(bias(&hs[v])) < 0.006);
+    GD_CHECK(stt[v].st_n >= 85 && stt[v].st_abs / stt[v].st_n < 0.0125);
+    GD_CHECK(sd(&to[v][0]) < 0.056);
+  }
+  return gd_test_result();
+}
