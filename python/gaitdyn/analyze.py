@@ -18,7 +18,8 @@ def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_g
 
     inputs: a path or a list of paths ([] = the built-in synthetic trial).
     model: a Model (default: from_anthropometry(mass, height, sex), as the
-    CLI: Winter 2009, 75 kg, 1.75 m). mass (kg), height (m), sex
+    CLI: Winter 2009, 75 kg, 1.75 m; mass and height go together, as with
+    the CLI, unless a model is given). mass (kg), height (m), sex
     ("male"/"female"), age_group ("18-25", "55-65", "65+"): the strength
     subject, and mass the whole-cycle kinetics' body mass. cutoff_hz: angle
     low-pass, Hz (default 6). grf: a ground reaction force file for every
@@ -27,6 +28,8 @@ def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_g
     Returns a dict: the call's summary (synthetic, n_inputs, n_gyro_inputs,
     n_strides {left, right}, knee_peak_torque_Nm, n_kinetics,
     n_clean_strides {left, right}) and "summary": summary.json as a dict."""
+    if model is None and (mass is None) != (height is None):
+        raise ArgumentError("mass and height go together (body mass kg, height m)")
     if isinstance(inputs, (str, bytes, os.PathLike)):
         inputs = [inputs]
     s = defaults("gdAnalyzeSettings", "gd_analyze_default_settings")

@@ -259,6 +259,8 @@ def test_analyze_errors(tmp_path):
         gaitdyn.analyze([f], tmp_path / "out")
     with pytest.raises(gaitdyn.ArgumentError, match="age_group"):
         gaitdyn.analyze([f], tmp_path / "out", age_group="40")
+    with pytest.raises(gaitdyn.ArgumentError, match="go together"):
+        gaitdyn.analyze([f], tmp_path / "out", mass=70)
 
 
 def test_kinetics_equals_cli(data, cli, tmp_path):

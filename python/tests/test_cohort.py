@@ -1,0 +1,101 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""python3 -m gaitdyn.cohort on a 2-worker LocalCluster: a small cohort of
+real trials (and one bad file) equals per-file `gaitdyn analyze`; re-runs
+skip finished trials; a failed file is recorded with its error."""
+import csv
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import need
+
+pytest.importorskip("dask.distributed")
+from gaitdyn import cohort  # noqa: E402
+
+
+def _cohort_dir(data, tmp_path):
+    """8 trials: 3 x subject01's IK file, 3 x gait-pig.c3d (under different
+    names: identical trials must give identical rows), gait-pig-nz.c3d, and
+    one file that is not a trial."""
+    ik = need(data / "opensim-gait2354-subject01/OutputReference/subject01_walk1_ik.mot")
+    pig = need(data / "c3d-org-samples/sample_03/gait-pig.c3d")
+    nz = need(data / "c3d-org-samples/sample_03/gait-pig-nz.c3d")
+    d = tmp_path / "trials"
+    (d / "sub").mkdir(parents=True)
+    for i in range(3):
+        os.symlink(ik, d / f"ik{i}.mot")
+        os.symlink(pig, d / "sub" / f"pig{i}.c3d")
+    os.symlink(nz, d / "nz.c3d")
+    (d / "broken.mot").write_text("not a motion file\n")
+    (d / "notes.md").write_text("ignored: not a trial extension\n")
+    return d
+
+
+def _read(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_cohort_equals_per_file_cli(data, cli, tmp_path):
+    d = _cohort_dir(data, tmp_path)
+    out = tmp_path / "cohort.csv"
+    r = cohort.run_cohort([str(d)], str(out), workers=2, options={"mass": 72.6, "height": 1.80},
+                          progress=False)
+    rows = _read(out)
+    files = cohort.find_inputs([str(d)])
+    assert len(files) == 8 and r["ran"] == 8 and r["skipped"] == 0
+    assert len(rows) == 2 * 8  # one row per trial and side
+    assert [x["input"] for x in rows[::2]] == files
+    assert r["failed"] == [str(d / "broken.mot")]
+    bad = [x for x in rows if x["status"] != "ok"]
+    assert len(bad) == 2 and all("broken.mot:1" in x["error"] for x in bad)
+    results = tmp_path / "cohort_results"
+    (tmp_path / "cli").mkdir()
+    for f in files:
+        if f.endswith("broken.mot"):
+            continue
+        ref = tmp_path / "cli" / cohort.trial_id(f)
+        cli("analyze", "-q", "--no-report", f, "--mass", 72.6, "--height", 1.80, "-o", ref)
+        mine = results / cohort.trial_id(f)
+        csvs = sorted(p.name for p in ref.glob("*.csv"))
+        assert csvs and sorted(p.name for p in mine.glob("*.csv")) == csvs
+        for c in csvs:
+            assert (mine / c).read_bytes() == (ref / c).read_bytes(), (f, c)
+        with open(ref / "summary.json") as fh:
+            legs = json.load(fh)["legs"]
+        for x in (x for x in rows if x["input"] == f):
+            leg = legs[x["side"]]
+            assert int(x["heel_strikes"]) == leg["heel_strikes"]
+            assert float(x["knee_peak_torque_Nm"]) == leg["knee"]["peak_torque_Nm"]
+    # identical trials under other names: identical figures
+    ik_rows = [x for x in rows if os.path.basename(x["input"]).startswith("ik")]
+    strip = [{k: v for k, v in x.items() if k not in ("input", "trial")} for x in ik_rows]
+    assert strip[0::2] == [strip[0]] * 3 and strip[1::2] == [strip[1]] * 3
+
+    # re-run: the finished trials are skipped, the failed one retried, same table
+    before = out.read_bytes()
+    r2 = cohort.run_cohort([str(d)], str(out), workers=2, options={"mass": 72.6, "height": 1.80},
+                           progress=False)
+    assert r2["ran"] == 1 and r2["skipped"] == 7 and out.read_bytes() == before
+
+
+def test_cohort_command_force_and_errors(data, tmp_path):
+    d = _cohort_dir(data, tmp_path)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    cmd = [sys.executable, "-m", "gaitdyn.cohort", str(d / "ik0.mot"), str(d / "ik1.mot"),
+           "-o", str(tmp_path / "c.csv"), "--workers", "1", "-q"]
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    assert p.returncode == 0, p.stderr
+    assert "2 trials (2 run" in p.stdout and "0 failed" in p.stdout
+    p = subprocess.run(cmd + ["--force"], capture_output=True, text=True, env=env)
+    assert "2 trials (2 run" in p.stdout
+    p = subprocess.run(cmd[:4] + [str(tmp_path / "absent.mot"), "-q"], capture_output=True,
+                       text=True, env=env, cwd=tmp_path)
+    assert p.returncode == 1 and "absent.mot: no such file" in p.stderr
+    p = subprocess.run([sys.executable, "-m", "gaitdyn.cohort", str(d / "ik0.mot"),
+                        "--workers", "2", "--scheduler", "tcp://x:1"],
+                       capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert p.returncode == 2 and "not allowed with" in p.stderr
