@@ -48,6 +48,7 @@
 #include "gaitdyn/io/c3d_grf.h"         /* ground reaction forces from C3D force platforms */
 #include "gaitdyn/io/model_json.h"      /* models as JSON files */
 #include "gaitdyn/io/controller_json.h" /* controller settings from JSON */
+#include "gaitdyn/io/sensor_map.h"      /* sensor maps (JSON): which columns hold which sensor */
 
 /* ---- gyro: gyroscope gait analysis */
 #include "gaitdyn/gyro/imu.h"           /* resampling, sagittal axis and sign, bias */
@@ -55,6 +56,7 @@
 #include "gaitdyn/gyro/events.h"        /* offline event detector, strides */
 #include "gaitdyn/gyro/temporal.h"      /* temporal parameters, bouts, turns */
 #include "gaitdyn/gyro/gait_read.h"     /* gyroscope recordings from CSV and .sto */
+#include "gaitdyn/gyro/gait_map.h"      /* gyroscope recordings through a sensor map */
 #include "gaitdyn/gyro/gait.h"          /* the whole gyroscope pipeline of a recording */
 #include "gaitdyn/gyro/spatial.h"       /* stride length and velocity from thigh and shank */
 #include "gaitdyn/gyro/zupt.h"          /* stride length from a foot IMU (zero-velocity updates) */
