@@ -7,9 +7,9 @@
  * (gd_gait_read_csv_map: vendor column names, deg/s × 100, g × 10000, time
  * of day in ms; the 50 Hz left-foot IMU detected and interpolated). The
  * reference per foot, from the heel (Ext2) and toe (Ext1) pressure:
- *  - swings: runs of at least 0.12 s where both sensors are within 15 % of
+ *  - swings: runs of at least 0.2 s where both sensors are within 15 % of
  *    their range above their running minimum over ±1 s (each foot's own,
- *    drifting swing floor) and the foot IMU turns faster than 200 deg/s (a
+ *    drifting swing floor) and the foot IMU turns faster than 100 deg/s (a
  *    foot flat on its midfoot also reads near the swing floor, but does not
  *    rotate); the first swing's start is the lift-off from standing, the
  *    last swing's end the final landing; these two are not scored
@@ -159,7 +159,7 @@ static void foot_reference(footRef* R, const double* h, const double* p, const d
       peak = fmax(peak, sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) * 180.0 / GD_PI);
       j++;
     }
-    if ((double)(j - i) >= 0.2 * rate && peak > 200.0 && j < n) {
+    if ((double)(j - i) >= 0.2 * rate && peak > 100.0 && j < n) {
       R->sw0[R->nsw] = (double)i, R->sw1[R->nsw] = (double)j;
       R->nsw++;
     }
@@ -372,14 +372,14 @@ int main(void) {
            1e3 * stt[v].st_abs / (stt[v].st_n ? stt[v].st_n : 1));
   }
   /* the reference itself: at most the 144 contacts PROVENANCE counts in the walks, most of them */
-  GD_CHECK(nref_hs + untimed >= 120 && nref_hs + untimed <= 144);
+  GD_CHECK(nref_hs + untimed >= 140 && nref_hs + untimed <= 144);
   /* what holds today (docs/gyro.md §4.2), as regression bounds; the issue's goals (HS <= 10 ms,
    * |bias| <= 5 ms, stride time <= 5 ms, TO SD <= 20 ms) are not met */
   for (int v = 0; v < 2; v++) {
-    GD_CHECK(hs[v].missed <= 2 && hs[v].extra <= 2 && to[v][0].missed <= 1 && to[v][0].extra <= 1);
-    GD_CHECK(mean_abs(&hs[v]) < 0.021 && fabs(bias(&hs[v])) < 0.006);
-    GD_CHECK(stt[v].st_n >= 85 && stt[v].st_abs / stt[v].st_n < 0.0125);
-    GD_CHECK(sd(&to[v][0]) < 0.056);
+    GD_CHECK(hs[v].missed <= 2 && hs[v].extra <= 2 && to[v][0].missed <= 1 && to[v][0].extra <= 3);
+    GD_CHECK(mean_abs(&hs[v]) < 0.022 && fabs(bias(&hs[v])) < 0.0065);
+    GD_CHECK(stt[v].st_n >= 100 && stt[v].st_abs / stt[v].st_n < 0.0145);
+    GD_CHECK(sd(&to[v][0]) < 0.055);
   }
   return gd_test_result();
 }
