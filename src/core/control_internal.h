@@ -32,7 +32,7 @@
 
 /* a literal in gdReal precision */
 #define GDI_R(x) ((gdReal)(x))
-#define GDI_PI_2 GDI_R(1.57079632679489661923)
+#define GDI_PI_2 GDI_R(GD_PI / 2)
 #define GDI_DEG GDI_R(GD_DEG) /* rad per degree */
 
 /* finite test in both precisions (NaN and ±Inf give x − x = NaN) */

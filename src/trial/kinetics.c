@@ -14,7 +14,6 @@
 #include "gaitdyn/trial/trial.h"
 #include "core/internal.h"
 
-static const double PI = 3.14159265358979323846;
 
 const gdKineticsSettings gd_kinetics_default_settings = {
     {GD_MARKERS_RIGHT, NULL, NULL, NULL, -1, 0, -1, 0, 0.2, 0.0},
@@ -261,7 +260,7 @@ static gdStatus kinematics(kwork* w, const gdMarkerPoints* pt, size_t first, siz
         }
         double* ph = w->phi[k][q ? 0 : 1];
         double ang = atan2(to[1] - from[1], to[0] - from[0]);
-        if (i) ang += 2.0 * PI * round((ph[i - 1] - ang) / (2.0 * PI)); /* unwrap */
+        if (i) ang += 2.0 * GD_PI * round((ph[i - 1] - ang) / (2.0 * GD_PI)); /* unwrap */
         ph[i] = ang;
         for (int c = 0; c < 2; c++) w->com[k][c][q ? 0 : 1][i] = from[c] + fr * (to[c] - from[c]);
       }
@@ -293,11 +292,11 @@ static void frame(gdKinetics* res, const kwork* w, const gdSegment seg[GD_NE_NSE
     sg[k].ang_acc = w->phi[k][2][i];
   }
   double ang[GD_NE_NJOINT], vel[GD_NE_NJOINT];
-  ang[GD_HIP_FLEXION] = w->phi[GD_NE_THIGH][0][i] + PI / 2;
+  ang[GD_HIP_FLEXION] = w->phi[GD_NE_THIGH][0][i] + GD_PI / 2;
   vel[GD_HIP_FLEXION] = w->phi[GD_NE_THIGH][1][i];
   ang[GD_KNEE_FLEXION] = w->phi[GD_NE_THIGH][0][i] - w->phi[GD_NE_SHANK][0][i];
   vel[GD_KNEE_FLEXION] = w->phi[GD_NE_THIGH][1][i] - w->phi[GD_NE_SHANK][1][i];
-  ang[GD_ANKLE_PLANTARFLEXION] = w->phi[GD_NE_SHANK][0][i] + PI / 2 - w->phi[GD_NE_FOOT][0][i];
+  ang[GD_ANKLE_PLANTARFLEXION] = w->phi[GD_NE_SHANK][0][i] + GD_PI / 2 - w->phi[GD_NE_FOOT][0][i];
   vel[GD_ANKLE_PLANTARFLEXION] = w->phi[GD_NE_SHANK][1][i] - w->phi[GD_NE_FOOT][1][i];
   const gdNeLoad grf = {{w->load[0][i], w->load[1][i]}, {0.0, 0.0}, w->load[2][i]};
   gdNeChainResult r;
