@@ -11,8 +11,10 @@
  * knee flexion moment), ankle X = +(our ankle plantarflexion moment). The
  * total joint power is the third component (Z) of the *Power points, the
  * same sign as ours (power = moment x joint angular velocity, either
- * convention). Correlation per joint over each foot's clean plate contact
- * (stance) is printed; the goal is >= 0.9. */
+ * convention) when X and Y are zero (gait-pig, pyCGM2); gait-pig-nz stores
+ * per-axis powers, the sagittal one in X. Correlation per joint over each
+ * foot's clean plate contact (stance) is printed; the goal is >= 0.9
+ * (checked on gait-pig and pyCGM2 Walking01; gait-pig-nz printed only). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -122,18 +124,23 @@ static void compare(const pigFile* pf) {
               m++;
             }
             r[q][comp] = p >= 0 ? corr(a, b, m) : NAN;
-            if (comp == (q ? 2 : 0) && p >= 0) e[q] = rms_pct(a, b, m, q ? 1 : PIG_SIGN[j]);
+            if (comp == 0 && p >= 0) e[q] = rms_pct(a, b, m, q ? 1 : PIG_SIGN[j]);
+            if (q && comp == 2 && p >= 0 && isnan(r[1][0])) e[q] = rms_pct(a, b, m, 1);
           }
         }
-        printf("    %-5s stance r: moment vs PiG X %+.3f (Y %+.3f, Z %+.3f), RMS %.1f %% of range; power vs PiG Z "
+        /* the power: per-axis components with the sagittal one in X (gait-pig-nz),
+         * or the total in Z and X, Y zero (gait-pig, pyCGM2) */
+        int pc = isnan(r[1][0]) ? 2 : 0;
+        printf("    %-5s stance r: moment vs PiG X %+.3f (Y %+.3f, Z %+.3f), RMS %.1f %% of range; power vs PiG %c "
                "%+.3f, RMS %.1f %%\n",
-               JOINT[j], r[0][0], r[0][1], r[0][2], e[0], r[1][2], e[1]);
+               JOINT[j], r[0][0], r[0][1], r[0][2], e[0], pc ? 'Z' : 'X', r[1][pc], e[1]);
         /* the sign convention above, and the goal */
         GD_CHECK_MSG(PIG_SIGN[j] * r[0][0] >= pf->goal, "%s %s %s moment: r %.3f", pf->file, sd, JOINT[j], r[0][0]);
         /* hip power: ours is the thigh's rate from the vertical (the pelvis is
          * not tracked, kinetics.h), PiG's the hip's relative to the pelvis */
         double pgoal = j == GD_HIP_FLEXION ? pf->goal - 0.05 : pf->goal;
-        GD_CHECK_MSG(isnan(r[1][2]) || r[1][2] >= pgoal, "%s %s %s power: r %.3f", pf->file, sd, JOINT[j], r[1][2]);
+        GD_CHECK_MSG(isnan(r[1][pc]) || r[1][pc] >= pgoal, "%s %s %s power: r %.3f", pf->file, sd, JOINT[j],
+                     r[1][pc]);
       }
       free(a);
       free(b);
@@ -151,6 +158,7 @@ int main(void) {
   GD_REQUIRE_DATA();
   static const pigFile files[] = {
       {S "sample_03/gait-pig.c3d", 70.0, 0.9},
+      {S "sample_03/gait-pig-nz.c3d", 70.0, -1}, /* printed only: see docs/c3d.md §4 */
       {S "sample_00/Vicon_Motion_Systems_pyCGM2_lower_limb_CGM24_Walking01.c3d", 70.0, 0.9},
   };
   for (size_t k = 0; k < sizeof files / sizeof files[0]; k++) compare(&files[k]);
