@@ -13,7 +13,7 @@ Arrays in: float64 C-contiguous arrays are passed without copy (others are
 converted once). Arrays out: views of the library's results (no copy).
 Errors: gaitdyn.Error (ArgumentError, FileError, FormatError) with the
 library's message. Cohorts: python3 -m gaitdyn.cohort --help."""
-from ._ffi import ArgumentError, Error, FileError, FormatError
+from ._ffi import ArgumentError, Error, FileError, FormatError, Result
 from .analyze import analyze
 from .gyro import gyro
 from .inverse import inverse
@@ -22,5 +22,5 @@ from .model import Model, Segment
 from .tables import C3d, Table, read_c3d, read_table
 
 __all__ = ["Model", "Segment", "inverse", "kinetics", "read_table", "read_c3d", "Table", "C3d",
-           "gyro", "analyze", "Error", "ArgumentError", "FileError", "FormatError"]
+           "gyro", "analyze", "Result", "Error", "ArgumentError", "FileError", "FormatError"]
 __version__ = "0.1.0"

@@ -1,11 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The compiled binding, the library's errors as exceptions, and numpy views
 of library-owned memory (no copies)."""
+from collections.abc import Mapping
+
 import numpy as np
 
 from ._gaitdyn_cffi import ffi, lib
 
-ERR_SIZE = 4096
+ERR_SIZE = 1024
 
 
 class Error(Exception):
@@ -71,27 +73,58 @@ def text(p):
     return ffi.string(p).decode("utf-8", "replace") if p != ffi.NULL else ""
 
 
-class _View:
-    """Exposes library memory to numpy (array interface) while keeping its
-    owner (a cffi object with a destructor) alive as the array's base."""
-
-    __slots__ = ("__array_interface__", "owner")
-
-    def __init__(self, ptr, shape, typestr, owner):
-        self.owner = owner
-        self.__array_interface__ = {
-            "data": (int(ffi.cast("uintptr_t", ptr)), False),
-            "shape": tuple(shape), "typestr": typestr, "version": 3}
+def _keeper(owner):
+    return lambda _p: owner  # referenced by the pointer's cdata: owner outlives the array
 
 
-def view(ptr, shape, owner, typestr="<f8"):
-    """numpy array over n library-owned values at ptr (no copy); the array
-    keeps owner alive. A NULL pointer or zero size gives an empty array."""
+def view(ptr, shape, owner, dtype=np.float64):
+    """numpy array over library-owned values at ptr (no copy); the array
+    keeps owner (the cffi object whose destructor frees them) alive. A NULL
+    pointer or zero size gives an empty array."""
     if isinstance(shape, int):
         shape = (shape,)
-    if ptr == ffi.NULL or 0 in shape:
-        return np.zeros(shape, dtype=np.dtype(typestr))
-    return np.asarray(_View(ptr, shape, typestr, owner))
+    dtype = np.dtype(dtype)
+    count = 1
+    for d in shape:
+        count *= d
+    if ptr == ffi.NULL or count == 0:
+        return np.zeros(shape, dtype=dtype)
+    buf = ffi.buffer(ffi.gc(ptr, _keeper(owner)), count * dtype.itemsize)
+    return np.frombuffer(buf, dtype).reshape(shape)
+
+
+class Result(Mapping):
+    """A read-only dict of a library result: numpy views of its arrays (no
+    copy), each made on first access, and plain values. keys(), items(),
+    dict(r) work as for a dict."""
+
+    __slots__ = ("_owner", "_fields", "_values")
+
+    def __init__(self, owner, fields, values):
+        self._owner = owner    # the cffi result (freed when the last view goes)
+        self._fields = fields  # {key: (C member name, index or None, shape, dtype)}
+        self._values = values  # {key: value} of the plain entries
+
+    def __getitem__(self, key):
+        try:
+            return self._values[key]
+        except KeyError:
+            member, index, shape, dtype = self._fields[key]
+            ptr = getattr(self._owner, member)
+            if index is not None:
+                ptr = ptr[index]
+            v = self._values[key] = view(ptr, shape, self._owner, dtype)
+            return v
+
+    def __iter__(self):
+        yield from self._fields
+        yield from (k for k in self._values if k not in self._fields)
+
+    def __len__(self):
+        return len(self._fields) + sum(1 for k in self._values if k not in self._fields)
+
+    def __repr__(self):
+        return f"Result({', '.join(self)})"
 
 
 def as_doubles(x, name, n=None):
@@ -105,7 +138,7 @@ def as_doubles(x, name, n=None):
         raise ArgumentError(f"{name}: expected a 1-D array, got shape {a.shape}")
     if n is not None and a.shape[0] != n:
         raise ArgumentError(f"{name}: expected {n} samples, got {a.shape[0]}")
-    return a, ffi.cast("double*", ffi.from_buffer(a))
+    return a, ffi.from_buffer("double[]", a)
 
 
 def path_bytes(p):

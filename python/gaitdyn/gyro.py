@@ -40,7 +40,7 @@ def _from_arrays(sensors, rate, t0, keep):
         full[:, :a.shape[1]] = a
         keep.append(full)
         i, j = _SIDES[side], _SEGS[seg]
-        inp.gyro[i][j] = ffi.cast("double*", ffi.from_buffer(full))
+        inp.gyro[i][j] = ffi.from_buffer("double[]", full)
         inp.naxes[i][j] = a.shape[1]
     if n is None:
         raise ArgumentError("no sensor given")

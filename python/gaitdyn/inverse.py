@@ -2,7 +2,7 @@
 """Inverse dynamics of a trial (include/gaitdyn/trial/trial.h)."""
 import numpy as np
 
-from ._ffi import ArgumentError, as_doubles, check, defaults, errbuf, ffi, lib, view
+from ._ffi import ArgumentError, Result, as_doubles, check, defaults, errbuf, ffi, lib
 from .model import Model
 
 _FIELDS = (("time_s", "time"), ("thigh_rad", "qt"), ("shank_rad", "qs"), ("knee_rad", "knee"),
@@ -38,8 +38,8 @@ def inverse(model, thigh, shank, time=None, rate=None, cutoff_hz=6.0, order=2,
     hip linear acceleration m/s² (forward, up; None = fixed hip); valve:
     damper valve opening 0..1 (None = open).
 
-    Returns a dict of numpy float64 arrays (views of the library's result,
-    no copy): time_s, thigh_rad, shank_rad, knee_rad, thigh_vel_rad_s,
+    Returns a read-only dict (gaitdyn.Result) of numpy float64 arrays
+    (views of the library's result, no copy, each made when first read): time_s, thigh_rad, shank_rad, knee_rad, thigh_vel_rad_s,
     shank_vel_rad_s, thigh_acc_rad_s2, shank_acc_rad_s2, hip_torque_Nm (T1
     on the thigh, flexion +), knee_torque_Nm (beyond the damper, flexion +),
     damper_torque_Nm, hip_acc_x_m_s2, hip_acc_y_m_s2; and rate_hz (Hz) and
@@ -58,8 +58,7 @@ def inverse(model, thigh, shank, time=None, rate=None, cutoff_hz=6.0, order=2,
             a, p = as_doubles(arr, name, n)
             keep.append(a)
             setattr(ins, name, p)
-    s = defaults("gdTrialSettings", "gd_trial_default_settings")
-    s.cutoff_hz, s.order = float(cutoff_hz), int(order)
+    s = _settings(float(cutoff_hz), int(order))
     res = ffi.gc(ffi.new("gdTrial*"), lib.gd_trial_free)
     err = errbuf()
     if joints:
@@ -72,10 +71,24 @@ def inverse(model, thigh, shank, time=None, rate=None, cutoff_hz=6.0, order=2,
     else:
         st = lib.gd_trial_inverse(res, model._m, s, n, pt, pqt, pqs, ins, err, len(err))
     check(st, err)
-    out = {key: view(getattr(res, f), res.n, res) for key, f in _FIELDS}
-    out["rate_hz"] = res.rate_hz
-    out["warnings"] = _warnings(res.warning)
-    return out
+    n = res.n
+    return Result(res, {k: (f, None, n, "f8") for k, f in _FIELDS},
+                  {"rate_hz": res.rate_hz, "warnings": _warnings(res.warning)})
+
+
+_SETTINGS = {}
+
+
+def _settings(cutoff_hz, order):
+    """Trial settings (read-only input of the call), one per (cut-off, order)."""
+    key = (cutoff_hz, order)
+    s = _SETTINGS.get(key)
+    if s is None:
+        s = defaults("gdTrialSettings", "gd_trial_default_settings")
+        s.cutoff_hz, s.order = cutoff_hz, order
+        if len(_SETTINGS) < 64:
+            _SETTINGS[key] = s
+    return s
 
 
 def _warnings(w):

@@ -2,7 +2,7 @@
 """Whole-cycle three-segment kinetics (include/gaitdyn/trial/kinetics.h)."""
 import os
 
-from ._ffi import ArgumentError, check, defaults, errbuf, ffi, lib, path_bytes, text, view
+from ._ffi import ArgumentError, Result, check, defaults, errbuf, ffi, lib, path_bytes, text
 from .tables import Table, read_table
 
 _JOINTS = (("ankle", 0), ("knee", 1), ("hip", 2))
@@ -23,7 +23,8 @@ def kinetics(markers, grf=None, body_mass=None, side="right", cutoff_hz=6.0,
     force_cutoff_hz: the forces' (None: the markers'). table: "winter" or
     "deleva" segment parameters.
 
-    Returns a dict of numpy arrays (views, no copy): time_s; per joint
+    Returns a read-only dict (gaitdyn.Result) of numpy arrays (views, no
+    copy, made when first read): time_s; per joint
     (ankle plantarflexion, knee flexion, hip flexion +) <joint>_angle_rad,
     <joint>_angvel_rad_s, <joint>_moment_Nm, <joint>_moment_Nm_kg,
     <joint>_power_W, <joint>_power_W_kg; grf_N and cop_m (n x 2: forward,
@@ -54,20 +55,17 @@ def kinetics(markers, grf=None, body_mass=None, side="right", cutoff_hz=6.0,
     res = ffi.gc(ffi.new("gdKinetics*"), lib.gd_kinetics_free)
     check(lib.gd_kinetics_compute(res, markers._owner[0], foot, s, err, len(err)), err)
     n = res.n
-    out = {"time_s": view(res.time, n, res)}
+    fields = {"time_s": ("time", None, n, "f8")}
     for j, i in _JOINTS:
-        out[f"{j}_angle_rad"] = view(res.angle_rad[i], n, res)
-        out[f"{j}_angvel_rad_s"] = view(res.angvel_rad_s[i], n, res)
-        out[f"{j}_moment_Nm"] = view(res.moment_Nm[i], n, res)
-        out[f"{j}_moment_Nm_kg"] = view(res.moment_Nm_per_kg[i], n, res)
-        out[f"{j}_power_W"] = view(res.power_W[i], n, res)
-        out[f"{j}_power_W_kg"] = view(res.power_W_per_kg[i], n, res)
-    out["grf_N"] = view(res.grf_N, (n, 2), res)
-    out["cop_m"] = view(res.cop_m, (n, 2), res)
-    out["contact"] = view(res.contact, n, res, "|u1")
-    out.update(first=res.first, last=res.last, rate_hz=res.rate_hz, body_mass_kg=res.body_mass,
-               cutoff_hz=res.cutoff_hz, force_cutoff_hz=res.force_cutoff_hz,
-               grf_source=text(res.grf_source),
-               markers={k: text(getattr(res, k + "_name"))
-                        for k in ("hip", "knee", "ankle", "heel", "toe")})
-    return out
+        for suffix, member in (("angle_rad", "angle_rad"), ("angvel_rad_s", "angvel_rad_s"),
+                               ("moment_Nm", "moment_Nm"), ("moment_Nm_kg", "moment_Nm_per_kg"),
+                               ("power_W", "power_W"), ("power_W_kg", "power_W_per_kg")):
+            fields[f"{j}_{suffix}"] = (member, i, n, "f8")
+    fields.update(grf_N=("grf_N", None, (n, 2), "f8"), cop_m=("cop_m", None, (n, 2), "f8"),
+                  contact=("contact", None, n, "u1"))
+    values = dict(first=res.first, last=res.last, rate_hz=res.rate_hz, body_mass_kg=res.body_mass,
+                  cutoff_hz=res.cutoff_hz, force_cutoff_hz=res.force_cutoff_hz,
+                  grf_source=text(res.grf_source),
+                  markers={k: text(getattr(res, k + "_name"))
+                           for k in ("hip", "knee", "ankle", "heel", "toe")})
+    return Result(res, fields, values)
