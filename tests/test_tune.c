@@ -313,8 +313,11 @@ static void test_reject(void) {
  * plate: heel strike where FP2's vertical force rises past 50 N, toe-off
  * where it falls below */
 static void test_gtk_swings(void) {
+  if (!gd_test_data()) {
+    printf("SKIP test_gtk_swings: ../shared/data not found (set GAITDYN_DATA to its path)\n");
+    return;
+  }
   const char* path = gd_test_path("gtk-leg2d-treadmill-subject7/rawdata.txt");
-  if (!path) return;
   gdTuneTarget t;
   char err[512] = "";
   GD_CHECK_MSG(gd_tune_read_target(&t, path, 0, err, sizeof err) == GD_OK, "%s", err);
@@ -368,12 +371,14 @@ static void test_gtk_swings(void) {
 /* the readers on the real files: OpenSim IK (knee flexion = −knee_angle), C3D markers with
  * their Foot Off / Foot Strike events */
 static void test_real_targets(void) {
+  if (!gd_test_data()) {
+    printf("SKIP test_real_targets: ../shared/data not found (set GAITDYN_DATA to its path)\n");
+    return;
+  }
   char mot[1024], pig[1024];
   const char* p = gd_test_path("opensim-gait2354-subject01/OutputReference/subject01_walk1_ik.mot");
-  if (!p) return;
   snprintf(mot, sizeof mot, "%s", p);
   p = gd_test_path("c3d-org-samples/sample_03/gait-pig.c3d");
-  if (!p) return;
   snprintf(pig, sizeof pig, "%s", p);
   gdTuneTarget t;
   char err[512] = "";
