@@ -99,3 +99,45 @@ def test_cohort_command_force_and_errors(data, tmp_path):
                         "--workers", "2", "--scheduler", "tcp://x:1"],
                        capture_output=True, text=True, env=env, cwd=tmp_path)
     assert p.returncode == 2 and "not allowed with" in p.stderr
+
+
+def test_killed_worker_loses_and_doubles_nothing(data, tmp_path):
+    """SIGKILL one of two workers while the cohort runs: its task is re-run
+    elsewhere; every trial appears once per side, all ok."""
+    import signal
+    import threading
+    import time
+
+    from dask.distributed import Client, LocalCluster
+    pig = need(data / "c3d-org-samples/sample_03/gait-pig.c3d")
+    d = tmp_path / "trials"
+    d.mkdir()
+    for i in range(6):
+        os.symlink(pig, d / f"pig{i}.c3d")
+    results = tmp_path / "res"
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        pids = list(client.run(os.getpid).values())
+        killed = []
+
+        def killer():
+            deadline = time.time() + 120
+            while time.time() < deadline and not killed:
+                busy = client.processing()
+                if any(busy.values()) and any(results.glob("*/" + cohort.RECORD)):
+                    victim = next(a for a, ts in busy.items() if ts)
+                    pid = client.run(os.getpid, workers=[victim])[victim]
+                    os.kill(pid, signal.SIGKILL)
+                    killed.append(pid)
+                time.sleep(0.05)
+        t = threading.Thread(target=killer)
+        t.start()
+        r = cohort.run_cohort([str(d)], str(tmp_path / "c.csv"), results=str(results),
+                              scheduler=cluster.scheduler_address, options={}, progress=False)
+        t.join()
+    assert killed and killed[0] in pids, "no worker was killed while busy"
+    rows = _read(tmp_path / "c.csv")
+    assert r["ran"] == 6 and not r["failed"]
+    assert sorted((x["input"], x["side"]) for x in rows) == sorted(
+        (str(d / f"pig{i}.c3d"), s) for i in range(6) for s in ("left", "right"))
+    assert all(x["status"] == "ok" for x in rows)
