@@ -59,6 +59,20 @@ gdStatus gd_trial_inverse_joints(gdTrial* res, const gdModel* m, const gdTrialSe
   const double* pelvis_tilt, const gdTrialInputs* in, char* err, size_t err_sz);
 void gd_trial_free(gdTrial* t);
 
+/* core/dynamics.h, trial/simulate.h */
+typedef struct gdData { double time; double q[2]; double qd[2]; double qdd[2]; double hip_acc[2];
+  double tau_hip; double tau_knee; double valve; ...; } gdData;
+void gd_data_init(gdData* d);
+typedef enum gdSimMethod { GD_SIM_RK8PD = 0, GD_SIM_RKF45, ... } gdSimMethod;
+typedef struct gdSimSettings { double duration; double rate; gdSimMethod method; double abs_tol;
+  double rel_tol; double h_init; long max_steps; ...; } gdSimSettings;
+extern const gdSimSettings gd_simulate_default_settings;
+typedef struct gdSimSample { double time; double q[2]; double qd[2]; double qdd[2];
+  double tau_hip; double tau_knee; double tau_damper; double valve; double energy[2]; }
+  gdSimSample;
+gdStatus gd_simulate_alloc(const gdModel* m, gdData* d, const gdSimSettings* s,
+                           gdSimSample** out, size_t* n);
+
 /* io: tables, readers, C3D, GRF */
 typedef int... gdUnit;
 typedef struct gdColumn { char* name; gdUnit unit; double* v; } gdColumn;
@@ -180,6 +194,7 @@ SOURCE = r"""
 #include "gaitdyn/io/model_json.h"
 #include "gaitdyn/trial/trial.h"
 #include "gaitdyn/trial/kinetics.h"
+#include "gaitdyn/trial/simulate.h"
 #include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/app/analyze.h"

@@ -19,8 +19,9 @@ from .gyro import gyro
 from .inverse import inverse
 from .kinetics import kinetics
 from .model import Model, Segment
+from .simulate import simulate
 from .tables import C3d, Table, read_c3d, read_table
 
-__all__ = ["Model", "Segment", "inverse", "kinetics", "read_table", "read_c3d", "Table", "C3d",
+__all__ = ["Model", "Segment", "inverse", "simulate", "kinetics", "read_table", "read_c3d", "Table", "C3d",
            "gyro", "analyze", "Result", "Error", "ArgumentError", "FileError", "FormatError"]
 __version__ = "0.1.0"

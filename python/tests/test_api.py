@@ -282,3 +282,26 @@ def test_kinetics_equals_cli(data, cli, tmp_path):
     assert k["contact"][sl].sum() == 199
     with pytest.raises(gaitdyn.ArgumentError, match="body_mass"):
         gaitdyn.kinetics(raw)
+
+
+# ---------------------------------------------------------------- simulate
+
+def test_simulate_equals_cli_and_conserves_energy(cli, tmp_path):
+    """A passive swing (no damper, no torque): the CLI's trajectory bit for
+    bit, and kinetic + potential energy constant to the integrator's
+    tolerance."""
+    m = gaitdyn.Model.from_anthropometry(mass=72.6, height=1.80)
+    cli("simulate", "--mass", 72.6, "--height", 1.80, "--thigh-deg", 30, "--shank-deg", -10,
+        "--duration", 0.5, "-o", tmp_path / "sim.csv")
+    ref = gaitdyn.read_table(tmp_path / "sim.csv")
+    r = gaitdyn.simulate(m, 30 * DEG, -10 * DEG, duration=0.5)
+    assert len(r) == ref.nrows == 501 and r.base is not None  # a view, no copy
+    assert np.array_equal(r["time_s"], ref["time_s"])
+    assert np.array_equal(r["q_rad"][:, 0], ref["thigh_angle_rad"])
+    assert np.array_equal(r["qd_rad_s"][:, 1], ref["shank_velocity_rad_s"])
+    e = r["energy_J"].sum(axis=1)
+    assert np.abs(e - e[0]).max() < 1e-7 * abs(e[0])
+    with pytest.raises(gaitdyn.ArgumentError, match="rk4"):
+        gaitdyn.simulate(m, 0.1, 0.0, method="rk4")
+    with pytest.raises(gaitdyn.ArgumentError):
+        gaitdyn.simulate(m, 0.1, 0.0, duration=-1)
