@@ -832,6 +832,8 @@ gdStatus gd_gait_read_csv_map(gdGaitRecording* rec, const char* path, const gdSe
                               const gdGaitReadOptions* opt, char* err, size_t err_sz) {
   GD_RETURN_IF(!rec || !path || !map, GD_ERR_ARG, err, err_sz, "gait: no recording, path or map");
   memset(rec, 0, sizeof *rec);
+  GD_RETURN_IF(map->nsensors > GD_MAP_MAX_SENSORS, GD_ERR_ARG, err, err_sz, "%s: map with %zu sensors (at most %d)",
+               path, map->nsensors, GD_MAP_MAX_SENSORS);
   gdGaitReadOptions ro = opt ? *opt : gd_gait_read_default_options;
   if (!(ro.rate_hz > 0) && !map->time[0]) ro.rate_hz = map->rate_hz; /* the map's rate for untimed rows */
   const gdGaitReadOptions* o = &ro;

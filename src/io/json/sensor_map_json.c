@@ -128,8 +128,9 @@ static gdStatus parse_root(gdSensorMap* m, const cJSON* root, const char* name, 
     if (!strcmp(c->string, "sensors")) sensors = c;
     else if (!strcmp(c->string, "time")) GD_TRY(time_key(m, c, name, err, err_sz));
     else if (!strcmp(c->string, "header_rows")) {
-      GD_RETURN_IF(!cJSON_IsNumber(c) || c->valuedouble != (int)c->valuedouble || c->valuedouble < 1 ||
-                       c->valuedouble > 8,
+      /* range first: converting a double outside int's range is undefined */
+      GD_RETURN_IF(!cJSON_IsNumber(c) || !(c->valuedouble >= 1 && c->valuedouble <= 8) ||
+                       c->valuedouble != floor(c->valuedouble),
                    GD_ERR_FORMAT, err, err_sz, "%s: header_rows: expected an integer 1-8", name);
       m->header_rows = (int)c->valuedouble;
     } else if (!strcmp(c->string, "rate_hz")) {
