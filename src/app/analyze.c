@@ -19,6 +19,7 @@
 
 #include "gaitdyn/app/analyze.h"
 #include "analyze_kinetics.h"
+#include "normative_internal.h"
 #include "gaitdyn/io/c3d.h"
 #include "gaitdyn/trial/capacity.h"
 #include "gaitdyn/gyro/events.h"
@@ -1249,6 +1250,7 @@ static gdStatus write_trial(const char* dir, const legRes* L, const gyroRes* g, 
   for (int side = 0; side < 2; side++)
     if (L[side].present) json_leg(cJSON_AddObjectToObject(legs, side_name[side]), &L[side]);
   if (g) json_gyro(root, g);
+  GD_TRY(gdi_normative_json(root, dir, m, err, err_sz));
   (void)s;
   snprintf(sum->first_file, sizeof sum->first_file, "%s/summary.json", dir);
   return GD_OK;
