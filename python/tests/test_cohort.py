@@ -16,8 +16,12 @@ pytest.importorskip("dask.distributed")
 from gaitdyn import cohort  # noqa: E402
 
 
+N_IK = 15
+N_TRIALS = N_IK + 5
+
+
 def _cohort_dir(data, tmp_path):
-    """8 trials: 3 x subject01's IK file, 3 x gait-pig.c3d (under different
+    """20 trials: 15 x subject01's IK file, 3 x gait-pig.c3d (under other
     names: identical trials must give identical rows), gait-pig-nz.c3d, and
     one file that is not a trial."""
     ik = need(data / "opensim-gait2354-subject01/OutputReference/subject01_walk1_ik.mot")
@@ -25,8 +29,9 @@ def _cohort_dir(data, tmp_path):
     nz = need(data / "c3d-org-samples/sample_03/gait-pig-nz.c3d")
     d = tmp_path / "trials"
     (d / "sub").mkdir(parents=True)
-    for i in range(3):
+    for i in range(N_IK):
         os.symlink(ik, d / f"ik{i}.mot")
+    for i in range(3):
         os.symlink(pig, d / "sub" / f"pig{i}.c3d")
     os.symlink(nz, d / "nz.c3d")
     (d / "broken.mot").write_text("not a motion file\n")
@@ -46,8 +51,8 @@ def test_cohort_equals_per_file_cli(data, cli, tmp_path):
                           progress=False)
     rows = _read(out)
     files = cohort.find_inputs([str(d)])
-    assert len(files) == 8 and r["ran"] == 8 and r["skipped"] == 0
-    assert len(rows) == 2 * 8  # one row per trial and side
+    assert len(files) == N_TRIALS and r["ran"] == N_TRIALS and r["skipped"] == 0
+    assert len(rows) == 2 * N_TRIALS  # one row per trial and side
     assert [x["input"] for x in rows[::2]] == files
     assert r["failed"] == [str(d / "broken.mot")]
     bad = [x for x in rows if x["status"] != "ok"]
@@ -73,13 +78,13 @@ def test_cohort_equals_per_file_cli(data, cli, tmp_path):
     # identical trials under other names: identical figures
     ik_rows = [x for x in rows if os.path.basename(x["input"]).startswith("ik")]
     strip = [{k: v for k, v in x.items() if k not in ("input", "trial")} for x in ik_rows]
-    assert strip[0::2] == [strip[0]] * 3 and strip[1::2] == [strip[1]] * 3
+    assert strip[0::2] == [strip[0]] * N_IK and strip[1::2] == [strip[1]] * N_IK
 
     # re-run: the finished trials are skipped, the failed one retried, same table
     before = out.read_bytes()
     r2 = cohort.run_cohort([str(d)], str(out), workers=2, options={"mass": 72.6, "height": 1.80},
                            progress=False)
-    assert r2["ran"] == 1 and r2["skipped"] == 7 and out.read_bytes() == before
+    assert r2["ran"] == 1 and r2["skipped"] == N_TRIALS - 1 and out.read_bytes() == before
 
 
 def test_cohort_command_force_and_errors(data, tmp_path):
