@@ -421,6 +421,18 @@ static gdStatus read_finish(gdStatus st, gdGaitRecording* rec, const char* path,
   return st;
 }
 
+/* the CSV table: NaN and empty fields allowed (gaps are filled afterwards) */
+static gdStatus read_table(const char* path, const gdGaitReadOptions* o, int header_rows, gdTable** t, char* err,
+                           size_t err_sz) {
+  gdCsvOptions co = gd_csv_default_options;
+  co.empty = GD_CSV_EMPTY_NAN;
+  co.allow_nonfinite = 1;
+  co.header_rows = header_rows;
+  co.progress = o->progress;
+  co.progress_user = o->progress_user;
+  return gd_csv_read(path, &co, t, err, err_sz);
+}
+
 gdStatus gd_gait_read_csv(gdGaitRecording* rec, const char* path, const gdGaitReadOptions* opt, char* err,
                           size_t err_sz) {
   GD_RETURN_IF(!rec || !path, GD_ERR_ARG, err, err_sz, "gait: no recording or path");
@@ -428,14 +440,8 @@ gdStatus gd_gait_read_csv(gdGaitRecording* rec, const char* path, const gdGaitRe
   const gdGaitReadOptions* o = opt ? opt : &gd_gait_read_default_options;
   GD_TRY(check_options(path, o, err, err_sz));
 
-  /* the table: NaN and empty fields allowed (gaps are filled afterwards) */
-  gdCsvOptions co = gd_csv_default_options;
-  co.empty = GD_CSV_EMPTY_NAN;
-  co.allow_nonfinite = 1;
-  co.progress = o->progress;
-  co.progress_user = o->progress_user;
   gdTable* t = NULL;
-  GD_TRY(gd_csv_read(path, &co, &t, err, err_sz));
+  GD_TRY(read_table(path, o, 1, &t, err, err_sz));
   rec->rows = t->nrows;
   double* x = NULL;
   double* u = NULL;
@@ -838,14 +844,8 @@ gdStatus gd_gait_read_csv_map(gdGaitRecording* rec, const char* path, const gdSe
   if (!(ro.rate_hz > 0) && !map->time[0]) ro.rate_hz = map->rate_hz; /* the map's rate for untimed rows */
   const gdGaitReadOptions* o = &ro;
   GD_TRY(check_options(path, o, err, err_sz));
-  gdCsvOptions co = gd_csv_default_options;
-  co.empty = GD_CSV_EMPTY_NAN;
-  co.allow_nonfinite = 1;
-  co.header_rows = map->header_rows > 0 ? map->header_rows : 1;
-  co.progress = o->progress;
-  co.progress_user = o->progress_user;
   gdTable* t = NULL;
-  GD_TRY(gd_csv_read(path, &co, &t, err, err_sz));
+  GD_TRY(read_table(path, o, map->header_rows > 0 ? map->header_rows : 1, &t, err, err_sz));
   rec->rows = t->nrows;
   double* x = NULL;
   double* u = NULL;
