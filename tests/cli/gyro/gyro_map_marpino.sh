@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# a vendor's own file read as it is through a sensor map (examples/maps/marpino.json):
+# Marpino Walking-dataset trial 20180518_1, integer counts (deg/s x 100, g x 10000),
+# time of day in ms, header names with leading blanks, a left-foot IMU at 50 Hz whose
+# samples are written twice, the right foot's last row repeated. One straight 5 m walk:
+# 4 strides per leg from the feet (foot rules).
+F="$DATA/marpino-walking-young/20180518_1.csv"
+[ -f "$F" ] || exit 77
+set -e
+"$GAITDYN" gyro --map "$SRCDIR/examples/maps/marpino.json" "$F" -o strides.csv -q > summary.txt 2> notes.txt
+sed 's/^.*note: //; s/; /\n/g' notes.txt
+grep -E "events from|strides:" summary.txt
+awk -F, 'NR > 1 { n[$1]++ } END { printf "strides.csv: left %d, right %d\n", n["left"], n["right"] }' strides.csv
+# a map naming a column the file does not have is refused
+sed 's/Gyro_read_z_5/Gyro_read_w_5/' "$SRCDIR/examples/maps/marpino.json" > bad.json
+"$GAITDYN" gyro --map bad.json "$F" -o s2.csv -q 2>&1 >/dev/null | sed 's/^.*marpino-walking-young\///' || true
+[ ! -e s2.csv ] && echo "nothing written"
