@@ -60,10 +60,14 @@ set_target_properties(gaitdyn_shared PROPERTIES OUTPUT_NAME gaitdyn EXPORT_NAME 
 
 # libgaitdyn-report: the app layer on top of libgaitdyn
 add_library(gaitdyn_report_static STATIC $<TARGET_OBJECTS:gdo_app>)
-add_library(gaitdyn_report SHARED $<TARGET_OBJECTS:gdo_app>)
+# the shared one carries a hidden copy of core..trial for the internal
+# helpers the app uses, and exports only the app's API (cmake/gaitdyn-report.map)
+add_library(gaitdyn_report SHARED $<TARGET_OBJECTS:gdo_app> ${GD_LIB_OBJECTS})
 target_link_libraries(gaitdyn_report_static PUBLIC gaitdyn_static INTERFACE
   "$<BUILD_INTERFACE:PkgConfig::PLPLOT;PkgConfig::CJSON>" "$<INSTALL_INTERFACE:plplot;cjson>")
-target_link_libraries(gaitdyn_report PUBLIC gaitdyn_shared PRIVATE PkgConfig::PLPLOT PkgConfig::CJSON)
+target_link_libraries(gaitdyn_report PUBLIC gaitdyn_shared PRIVATE PkgConfig::PLPLOT ${GD_LIB_DEPS})
+target_link_options(gaitdyn_report PRIVATE "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/gaitdyn-report.map")
+set_target_properties(gaitdyn_report PROPERTIES LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/gaitdyn-report.map)
 set_target_properties(gaitdyn_report_static PROPERTIES OUTPUT_NAME gaitdyn-report EXPORT_NAME report_static)
 set_target_properties(gaitdyn_report PROPERTIES OUTPUT_NAME gaitdyn-report EXPORT_NAME report
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

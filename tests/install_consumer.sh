@@ -11,8 +11,12 @@ cmake -S "$src/examples/consumer" -B "$tmp/consumer" -DCMAKE_PREFIX_PATH="$tmp/p
 cmake --build "$tmp/consumer" >/dev/null
 LD_LIBRARY_PATH="$tmp/prefix/lib" "$tmp/consumer/consumer"
 "$tmp/consumer/consumer_static"
+LD_LIBRARY_PATH="$tmp/prefix/lib" "$tmp/consumer/consumer_report"
 # pkg-config path
 PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" cc -std=c11 "$src/examples/consumer/main.c" -o "$tmp/pc" \
   $(PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" pkg-config --cflags --libs gaitdyn) -lm
 LD_LIBRARY_PATH="$tmp/prefix/lib" "$tmp/pc"
-echo "install: headers, libraries, CMake package and pkg-config file work"
+PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" cc -std=c11 "$src/examples/consumer/report.c" -o "$tmp/pcr" \
+  $(PKG_CONFIG_PATH="$tmp/prefix/lib/pkgconfig" pkg-config --cflags --libs gaitdyn-report)
+LD_LIBRARY_PATH="$tmp/prefix/lib" "$tmp/pcr"
+echo "install: headers, libraries (gaitdyn, gaitdyn-report), CMake package and pkg-config files work"
