@@ -22,7 +22,7 @@ static const int palette[10][3] = {
 };
 
 /* palette slots in PLplot's cmap0: 0 background, 1 axes, 2 grid, 3.. lines */
-enum { COL_BG = 0, COL_AXES = 1, COL_GRID = 2, COL_BAND = 3, COL_LINE0 = 4 };
+enum { COL_BG = 0, COL_AXES = 1, COL_GRID = 2, COL_BAND = 3, COL_LINE0 = 4, COL_REF = 14 };
 
 /* the PLplot device for a file name, or NULL */
 static const char* device_for(const char* path) {
@@ -87,10 +87,85 @@ static gdStatus draw_band(const gdPlotSeries* s) {
   return GD_OK;
 }
 
-gdStatus gd_plot_write(const gdPlot* p, const char* path, char* err, size_t err_sz) {
-  GD_RETURN_IF(!p || !path, GD_ERR_ARG, err, err_sz, "plot: no description or path");
+/* open a fresh PLplot stream on a white page writing to a temporary file
+ * beside path (tmp, tmp_sz); *cur receives the stream to restore */
+static gdStatus page_open(const char* path, int w, int h, char* tmp, size_t tmp_sz, PLINT* cur, char* err,
+                          size_t err_sz) {
   const char* dev = device_for(path);
   GD_RETURN_IF(!dev, GD_ERR_ARG, err, err_sz, "%s: unknown figure format (expected .png, .svg or .pdf)", path);
+  int nt = snprintf(tmp, tmp_sz, "%s.tmp%ld%s", path, (long)getpid(), strrchr(path, '.'));
+  GD_RETURN_IF(nt < 0 || (size_t)nt >= tmp_sz, GD_ERR_ARG, err, err_sz, "%s: path too long", path);
+  FILE* probe = fopen(tmp, "wb");
+  GD_RETURN_IF(!probe, GD_ERR_IO, err, err_sz, "%s: cannot write the figure", path);
+  fclose(probe);
+  PLINT strm;
+  plgstrm(cur);
+  plmkstrm(&strm);
+  plsdev(dev);
+  plsfnam(tmp);
+  plspage(0, 0, w, h, 0, 0);
+  plscmap0n(16);
+  plscol0(COL_BG, 255, 255, 255);
+  plscol0(COL_AXES, 0, 0, 0);
+  plscol0(COL_GRID, 225, 225, 225);
+  for (int c = 0; c < 10 && COL_LINE0 + c < 16; c++)
+    plscol0(COL_LINE0 + c, palette[c][0], palette[c][1], palette[c][2]);
+  plinit();
+  pladv(0);
+  plscol0a(COL_REF, 150, 150, 150, 0.35);
+  plschr(0, 1.0);
+  return GD_OK;
+}
+
+/* end the stream, then rename the temporary file to path (or remove it) */
+static gdStatus page_close(const char* tmp, const char* path, PLINT cur, gdStatus st, char* err, size_t err_sz) {
+  plend1();
+  plsstrm(cur);
+  if (st != GD_OK) {
+    remove(tmp);
+    return gdi_errf(err, err_sz, st, "%s: %s", path, gd_status_str(st));
+  }
+  if (rename(tmp, path) != 0) {
+    remove(tmp);
+    return gdi_errf(err, err_sz, GD_ERR_IO, "%s: cannot write the figure", path);
+  }
+  return GD_OK;
+}
+
+/* light grid, then black axes with labels (NULL = none) */
+static void axes(const char* xgrid, const char* xopt, const char* xlabel, const char* ylabel, const char* title) {
+  plcol0(COL_GRID);
+  plwidth(0.5);
+  plbox(xgrid, 0, 0, "g", 0, 0);
+  plcol0(COL_AXES);
+  plwidth(1.0);
+  plbox(xopt, 0, 0, "bcnstv", 0, 0);
+  pllab(xlabel ? xlabel : "", ylabel ? ylabel : "", title ? title : "");
+}
+
+/* the reference band as a grey polygon (finite runs only) */
+static gdStatus draw_ref(const gdPlotExtra* x) {
+  gdPlotSeries s = {x->ref_x, NULL, NULL, x->ref_n, NULL, GD_LINE_SOLID, 0};
+  double* mid = gdi_malloc(2 * x->ref_n * sizeof *mid);
+  if (!mid) return GD_ERR_NOMEM;
+  double* half = mid + x->ref_n;
+  for (size_t i = 0; i < x->ref_n; i++) mid[i] = 0.5 * (x->ref_lo[i] + x->ref_hi[i]), half[i] = 0.5 * (x->ref_hi[i] - x->ref_lo[i]);
+  s.y = mid;
+  s.sd = half;
+  plcol0(COL_REF);
+  gdStatus st = draw_band(&s);
+  gdi_free(mid);
+  return st;
+}
+
+gdStatus gd_plot_write(const gdPlot* p, const char* path, char* err, size_t err_sz) {
+  return gd_plot_write_ex(p, NULL, path, err, err_sz);
+}
+
+gdStatus gd_plot_write_ex(const gdPlot* p, const gdPlotExtra* xt, const char* path, char* err, size_t err_sz) {
+  GD_RETURN_IF(!p || !path, GD_ERR_ARG, err, err_sz, "plot: no description or path");
+  GD_RETURN_IF(!device_for(path), GD_ERR_ARG, err, err_sz, "%s: unknown figure format (expected .png, .svg or .pdf)", path);
+  int ref = xt && xt->ref_x && xt->ref_lo && xt->ref_hi && xt->ref_n > 1;
   GD_RETURN_IF(p->nseries < 1 || p->nseries > GD_PLOT_MAX_SERIES || !p->series, GD_ERR_ARG, err,
                err_sz, "%s: a figure needs 1 to %d series", path, GD_PLOT_MAX_SERIES);
 
@@ -102,6 +177,10 @@ gdStatus gd_plot_write(const gdPlot* p, const char* path, char* err, size_t err_
     range_of(s->x, NULL, s->n, &x0, &x1);
     range_of(s->y, s->sd, s->n, &y0, &y1);
   }
+  if (ref) {
+    range_of(xt->ref_lo, NULL, xt->ref_n, &y0, &y1);
+    range_of(xt->ref_hi, NULL, xt->ref_n, &y0, &y1);
+  }
   GD_RETURN_IF(!(x1 >= x0) || !(y1 >= y0), GD_ERR_ARG, err, err_sz, "%s: no finite data to plot", path);
   if (isfinite(p->xmin)) x0 = p->xmin;
   if (isfinite(p->xmax)) x1 = p->xmax;
@@ -112,52 +191,32 @@ gdStatus gd_plot_write(const gdPlot* p, const char* path, char* err, size_t err_
   if (!isfinite(p->ymin)) y0 -= 0.06 * dy;
   if (!isfinite(p->ymax)) y1 += 0.06 * dy;
 
-  /* temporary file beside the target, renamed at the end */
   char tmp[4096];
-  int nt = snprintf(tmp, sizeof tmp, "%s.tmp%ld%s", path, (long)getpid(), strrchr(path, '.'));
-  GD_RETURN_IF(nt < 0 || (size_t)nt >= sizeof tmp, GD_ERR_ARG, err, err_sz, "%s: path too long", path);
-  FILE* probe = fopen(tmp, "wb");
-  GD_RETURN_IF(!probe, GD_ERR_IO, err, err_sz, "%s: cannot write the figure", path);
-  fclose(probe);
-
-  /* a fresh stream with a white page */
-  PLINT cur, strm;
-  plgstrm(&cur);
-  plmkstrm(&strm);
-  plsdev(dev);
-  plsfnam(tmp);
+  PLINT cur;
   int w = p->width_px > 0 ? p->width_px : 900, h = p->height_px > 0 ? p->height_px : 560;
-  plspage(0, 0, w, h, 0, 0);
-  plscmap0n(16);
-  plscol0(COL_BG, 255, 255, 255);
-  plscol0(COL_AXES, 0, 0, 0);
-  plscol0(COL_GRID, 225, 225, 225);
-  for (int c = 0; c < 10 && COL_LINE0 + c < 16; c++)
-    plscol0(COL_LINE0 + c, palette[c][0], palette[c][1], palette[c][2]);
-  plinit();
-  pladv(0);
-  plschr(0, 1.0);
+  GD_TRY(page_open(path, w, h, tmp, sizeof tmp, &cur, err, err_sz));
 
   /* viewport and grid, then black axes with labels */
   plvpor(0.10, 0.96, 0.12, 0.90);
   plwind(x0, x1, y0, y1);
-  plcol0(COL_GRID);
-  plwidth(0.5);
-  plbox("g", 0, 0, "g", 0, 0);
-  plcol0(COL_AXES);
-  plwidth(1.0);
-  plbox("bcnst", 0, 0, "bcnstv", 0, 0);
-  pllab(p->xlabel ? p->xlabel : "", p->ylabel ? p->ylabel : "", p->title ? p->title : "");
+  axes("g", "bcnst", p->xlabel, p->ylabel, p->title);
 
   /* bands first (translucent), then the lines */
-  PLINT lcol[GD_PLOT_MAX_SERIES + 1], lsty[GD_PLOT_MAX_SERIES + 1], lopt[GD_PLOT_MAX_SERIES + 1];
-  PLFLT lwid[GD_PLOT_MAX_SERIES + 1];
-  PLINT scol[GD_PLOT_MAX_SERIES + 1], snum[GD_PLOT_MAX_SERIES + 1];
-  PLFLT ssc[GD_PLOT_MAX_SERIES + 1];
-  const char* ltext[GD_PLOT_MAX_SERIES + 1];
-  const char* lsym[GD_PLOT_MAX_SERIES + 1];
+  PLINT lcol[GD_PLOT_MAX_SERIES + 6], lsty[GD_PLOT_MAX_SERIES + 6], lopt[GD_PLOT_MAX_SERIES + 6];
+  PLFLT lwid[GD_PLOT_MAX_SERIES + 6];
+  PLINT scol[GD_PLOT_MAX_SERIES + 6], snum[GD_PLOT_MAX_SERIES + 6];
+  PLFLT ssc[GD_PLOT_MAX_SERIES + 6];
+  const char* ltext[GD_PLOT_MAX_SERIES + 6];
+  const char* lsym[GD_PLOT_MAX_SERIES + 6];
   int nleg = 0, next = 0;
-  gdStatus st = GD_OK;
+  gdStatus st = ref ? draw_ref(xt) : GD_OK;
+  if (ref && xt->ref_label) {
+    ltext[nleg] = xt->ref_label;
+    lopt[nleg] = PL_LEGEND_LINE;
+    lcol[nleg] = COL_REF, lsty[nleg] = 1, lwid[nleg] = 9.0, scol[nleg] = COL_REF, snum[nleg] = 1, ssc[nleg] = 1.0;
+    lsym[nleg] = "#(728)";
+    nleg++;
+  }
   for (int k = 0; k < p->nseries && st == GD_OK; k++) {
     const gdPlotSeries* s = &p->series[k];
     int c = s->color >= 0 && s->color < 10 ? s->color : next++ % 8;
@@ -216,25 +275,98 @@ gdStatus gd_plot_write(const gdPlot* p, const char* path, char* err, size_t err_
     }
   }
 
+  /* coloured markers, each in its own style */
+  for (int i = 0; st == GD_OK && xt && xt->mark_x && i < xt->nmarks && nleg < GD_PLOT_MAX_SERIES + 4; i++) {
+    if (!isfinite(xt->mark_x[i])) continue;
+    int c = xt->mark_color && xt->mark_color[i] >= 0 && xt->mark_color[i] < 10 ? xt->mark_color[i] : 8;
+    PLINT style = xt->mark_style && xt->mark_style[i] == GD_LINE_DASHED ? 2 : xt->mark_style && xt->mark_style[i] == GD_LINE_DOTTED ? 4 : 1;
+    PLFLT vx[2] = {xt->mark_x[i], xt->mark_x[i]}, vy[2] = {y0, y1};
+    plcol0(COL_LINE0 + c);
+    plwidth(1.5);
+    pllsty(style);
+    plline(2, vx, vy);
+    pllsty(1);
+    if (xt->mark_label && xt->mark_label[i]) {
+      ltext[nleg] = xt->mark_label[i];
+      lcol[nleg] = COL_LINE0 + c, lsty[nleg] = style, lwid[nleg] = 1.5, lopt[nleg] = PL_LEGEND_LINE;
+      scol[nleg] = COL_LINE0 + c, snum[nleg] = 1, ssc[nleg] = 1.0, lsym[nleg] = "#(728)";
+      nleg++;
+    }
+  }
+
   /* legend inside the top right corner, on white with a frame */
   if (st == GD_OK && nleg > 0) {
     PLFLT lw, lh;
+    PLINT tcol[GD_PLOT_MAX_SERIES + 6];
+    for (int i = 0; i < nleg; i++) tcol[i] = COL_AXES;
     plcol0(COL_AXES);
     pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_RIGHT,
-             0.01, 0.01, 0.08, COL_BG, COL_AXES, 1, 0, 0, nleg, lopt, 1.0, 0.8, 1.8, 0.0, lcol,
+             0.01, 0.01, 0.08, COL_BG, COL_AXES, 1, 0, 0, nleg, lopt, 1.0, 0.8, 1.8, 0.0, tcol,
              (const char* const*)ltext, NULL, NULL, NULL, NULL, lcol, lsty, lwid, scol, ssc, snum,
              (const char* const*)lsym);
   }
-  plend1();
-  plsstrm(cur);
+  return page_close(tmp, path, cur, st, err, err_sz);
+}
 
-  if (st != GD_OK) {
-    remove(tmp);
-    return gdi_errf(err, err_sz, st, "%s: %s", path, gd_status_str(st));
+gdStatus gd_plot_bars(const gdPlotBars* b, const char* path, char* err, size_t err_sz) {
+  GD_RETURN_IF(!b || !path || !b->value || !b->category || b->ncat < 1, GD_ERR_ARG, err, err_sz, "plot: no bar chart or path");
+  GD_RETURN_IF(b->ngroups < 1 || b->ngroups > 4, GD_ERR_ARG, err, err_sz, "%s: a bar chart needs 1 to 4 groups", path);
+  double top = isfinite(b->ref) ? b->ref : 0.0;
+  int any = 0;
+  for (int i = 0; i < b->ncat * b->ngroups; i++)
+    if (isfinite(b->value[i])) top = fmax(top, b->value[i]), any = 1;
+  GD_RETURN_IF(!any || !(top > 0), GD_ERR_ARG, err, err_sz, "%s: no positive finite value to plot", path);
+  char tmp[4096];
+  PLINT cur;
+  GD_TRY(page_open(path, b->width_px > 0 ? b->width_px : 900, b->height_px > 0 ? b->height_px : 420, tmp, sizeof tmp,
+                   &cur, err, err_sz));
+  plvpor(0.10, 0.96, 0.14, 0.88);
+  plwind(0, b->ncat, 0, 1.15 * top);
+  axes("", "bc", NULL, b->ylabel, b->title);
+  double wbar = 0.8 / b->ngroups;
+  for (int c = 0; c < b->ncat; c++) {
+    plcol0(COL_AXES);
+    plmtex("b", 1.5, (c + 0.5) / b->ncat, 0.5, b->category[c]);
+    for (int g = 0; g < b->ngroups; g++) {
+      double v = b->value[g * b->ncat + c];
+      if (!isfinite(v)) continue;
+      int col = b->group_color && b->group_color[g] >= 0 && b->group_color[g] < 10 ? b->group_color[g] : g;
+      PLFLT x0 = c + 0.1 + g * wbar, x1 = x0 + 0.9 * wbar;
+      PLFLT px[4] = {x0, x1, x1, x0}, py[4] = {0, 0, v, v};
+      plcol0(COL_LINE0 + col);
+      plfill(4, px, py);
+      char lab[32];
+      snprintf(lab, sizeof lab, "%.1f", v);
+      plcol0(COL_AXES);
+      plptex(0.5 * (x0 + x1), v + 0.035 * top, 1, 0, 0.5, lab);
+    }
   }
-  if (rename(tmp, path) != 0) {
-    remove(tmp);
-    return gdi_errf(err, err_sz, GD_ERR_IO, "%s: cannot write the figure", path);
+  if (isfinite(b->ref)) {
+    PLFLT rx[2] = {0, b->ncat}, ry[2] = {b->ref, b->ref};
+    plcol0(COL_LINE0 + 8);
+    pllsty(2);
+    plline(2, rx, ry);
+    pllsty(1);
   }
-  return GD_OK;
+  /* legend: the groups, then the reference line */
+  PLINT opt[5], col[5], tcol[5], sty[5], bpat[5];
+  PLFLT wid[5], bsc[5], bwid[5];
+  const char* text[5];
+  int n = 0;
+  for (int g = 0; g < b->ngroups; g++, n++) {
+    int cg = b->group_color && b->group_color[g] >= 0 && b->group_color[g] < 10 ? b->group_color[g] : g;
+    opt[n] = PL_LEGEND_COLOR_BOX, col[n] = COL_LINE0 + cg, tcol[n] = COL_AXES, sty[n] = 1, wid[n] = 1;
+    bpat[n] = 0, bsc[n] = 0.8, bwid[n] = 1;
+    text[n] = b->group && b->group[g] ? b->group[g] : "";
+  }
+  if (isfinite(b->ref) && b->ref_label) {
+    opt[n] = PL_LEGEND_LINE, col[n] = COL_LINE0 + 8, tcol[n] = COL_AXES, sty[n] = 2, wid[n] = 1;
+    bpat[n] = 0, bsc[n] = 0.8, bwid[n] = 1, text[n] = b->ref_label;
+    n++;
+  }
+  PLFLT lw, lh;
+  pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_LEFT,
+           0.01, 0.01, 0.08, COL_BG, COL_AXES, 1, 0, 0, n, opt, 1.0, 0.8, 1.8, 0.0, tcol, (const char* const*)text, col,
+           bpat, bsc, bwid, col, sty, wid, NULL, NULL, NULL, NULL);
+  return page_close(tmp, path, cur, GD_OK, err, err_sz);
 }

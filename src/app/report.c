@@ -17,6 +17,7 @@
 #include <sys/stat.h>
 
 #include "gaitdyn/io/io.h"
+#include "gaitdyn/app/normative.h"
 #include "gaitdyn/app/plot.h"
 #include "gaitdyn/app/report.h"
 #include "core/internal.h"
@@ -207,7 +208,7 @@ static const char* unit_text(gdUnit u) {
 typedef struct figure {
   char file[4096];    /* path of the separate figure file */
   char png[4096];     /* path of the PNG embedded in the page */
-  char caption[512];
+  char caption[1024];
 } figure;
 
 #define MAX_FIGURES 24
@@ -217,20 +218,108 @@ typedef struct report {
   const gdReportOptions* opt;
   figure fig[MAX_FIGURES];
   int nfig;
+  const cJSON* sum;   /* summary.json (may be NULL) */
+  gdNormative* norm;  /* normative data (may be NULL) */
+  const char* cls;    /* its speed class */
+  double to_pct[2];   /* mean toe-off per side, % of the cycle (NaN = unknown) */
   char* err;
   size_t err_sz;
 } report;
 
 /* draw p as dir/figures/<name>.<ext> and, when ext is not png, also as PNG for
  * the page */
-static gdStatus add_figure(report* r, const gdPlot* p, const char* name, const char* caption) {
+static gdStatus add_figure(report* r, const gdPlot* p, const gdPlotExtra* xt, const char* name, const char* caption) {
   if (r->nfig >= MAX_FIGURES) return GD_OK;
   figure* fg = &r->fig[r->nfig];
   snprintf(fg->file, sizeof fg->file, "%s/figures/%s.%s", r->dir, name, r->opt->figure_ext);
   snprintf(fg->png, sizeof fg->png, "%s/figures/%s.png", r->dir, name);
   snprintf(fg->caption, sizeof fg->caption, "%s", caption);
-  GD_TRY(gd_plot_write(p, fg->file, r->err, r->err_sz));
-  if (strcmp(r->opt->figure_ext, "png") != 0) GD_TRY(gd_plot_write(p, fg->png, r->err, r->err_sz));
+  GD_TRY(gd_plot_write_ex(p, xt, fg->file, r->err, r->err_sz));
+  if (strcmp(r->opt->figure_ext, "png") != 0) GD_TRY(gd_plot_write_ex(p, xt, fg->png, r->err, r->err_sz));
+  r->nfig++;
+  return GD_OK;
+}
+
+static const cJSON* json_at(const cJSON* j, const char* path);
+
+/* "left 2 strides, right 1" from the summary (kinetic: the clean strides) */
+static void stride_counts(const report* r, int kinetic, char* out, size_t sz) {
+  static const char* const side[2] = {"left", "right"};
+  size_t k = 0;
+  out[0] = 0;
+  for (int i = 0; i < 2; i++) {
+    char path[64];
+    snprintf(path, sizeof path, kinetic ? "legs.%s.kinetics.clean_strides" : "legs.%s.strides_in_cycle", side[i]);
+    const cJSON* v = r->sum ? json_at(r->sum, path) : NULL;
+    if (!cJSON_IsNumber(v) || k >= sz) continue;
+    int n = snprintf(out + k, sz - k, "%s%s %d stride%s", k ? ", " : "", side[i], v->valueint, v->valueint == 1 ? "" : "s");
+    if (n > 0) k += (size_t)n;
+  }
+  if (!out[0]) snprintf(out, sz, "stride count not in the summary");
+}
+
+/* mean stance % per side from strides.csv, NaN where none */
+static void toe_off_pct(report* r, const textTable* t, int have) {
+  r->to_pct[0] = r->to_pct[1] = NAN;
+  long sc = have > 0 ? text_col(t, "side") : -1, pc = have > 0 ? text_col(t, "stance_pct") : -1;
+  if (sc < 0 || pc < 0) return;
+  static const char* const side[2] = {"left", "right"};
+  for (int k = 0; k < 2; k++) {
+    double sum = 0;
+    int n = 0;
+    for (size_t i = 1; i < t->nrows; i++) {
+      double v = strtod(cell(t, i, (size_t)pc), NULL);
+      if (!strcmp(cell(t, i, (size_t)sc), side[k]) && isfinite(v)) sum += v, n++;
+    }
+    if (n) r->to_pct[k] = sum / n;
+  }
+}
+
+/* the normative data named in the summary, else the default file; none
+ * (no band) when neither can be read */
+static void load_normative(report* r) {
+  const cJSON* f = r->sum ? json_at(r->sum, "normative.file") : NULL;
+  const cJSON* c = r->sum ? json_at(r->sum, "normative.speed_class") : NULL;
+  const char* path = cJSON_IsString(f) ? f->valuestring : gd_normative_default_path();
+  char err[256];
+  if (!path || gd_normative_read(path, &r->norm, err, sizeof err) != GD_OK) {
+    r->norm = NULL;
+    return;
+  }
+  r->cls = cJSON_IsString(c) ? c->valuestring : gd_normative_class(r->norm, NAN);
+}
+
+/* the movement analysis profile: GVS per joint and the GPS, per side */
+static gdStatus map_figure(report* r) {
+  const cJSON* gvs = r->sum ? json_at(r->sum, "gait_variable_scores_deg") : NULL;
+  const cJSON* gps = r->sum ? json_at(r->sum, "gait_profile_score_deg") : NULL;
+  if (!gvs) return GD_OK;
+  static const char* const cat[4] = {"hip flexion", "knee flexion", "ankle plantarflexion", "GPS (sagittal)"};
+  static const char* const key[3] = {"hip", "knee", "ankle"};
+  static const char* const side[2] = {"left", "right"};
+  static const int col[2] = {0, 1};
+  double v[8];
+  for (int g = 0; g < 2; g++) {
+    const cJSON* o = cJSON_GetObjectItemCaseSensitive(gvs, side[g]);
+    for (int c = 0; c < 3; c++) {
+      const cJSON* x = cJSON_GetObjectItemCaseSensitive(o, key[c]);
+      v[g * 4 + c] = cJSON_IsNumber(x) ? x->valuedouble : NAN;
+    }
+    const cJSON* x = cJSON_GetObjectItemCaseSensitive(gps, side[g]);
+    v[g * 4 + 3] = cJSON_IsNumber(x) ? x->valuedouble : NAN;
+  }
+  gdPlotBars b = {"Movement analysis profile", "GVS, GPS (deg)", cat, 4, side, col, 2, v,
+                  NAN, NULL, 0, 0};
+  if (r->nfig >= MAX_FIGURES) return GD_OK;
+  figure* fg = &r->fig[r->nfig];
+  snprintf(fg->file, sizeof fg->file, "%s/figures/map.%s", r->dir, r->opt->figure_ext);
+  snprintf(fg->png, sizeof fg->png, "%s/figures/map.png", r->dir);
+  snprintf(fg->caption, sizeof fg->caption,
+           "Movement analysis profile (Baker et al. 2009): Gait Variable Score of each sagittal joint angle = RMS "
+           "difference of the side's mean curve from the normative mean over 0, 2, ..., 100 %% of the cycle (%s, %s); "
+           "GPS = RMS of the GVS shown.", r->norm ? gd_normative_source(r->norm) : "normative data", r->cls ? r->cls : "");
+  GD_TRY(gd_plot_bars(&b, fg->file, r->err, r->err_sz));
+  if (strcmp(r->opt->figure_ext, "png") != 0) GD_TRY(gd_plot_bars(&b, fg->png, r->err, r->err_sz));
   r->nfig++;
   return GD_OK;
 }
@@ -272,11 +361,11 @@ static gdStatus cycle_figures(report* r, const textTable* t) {
       buf[nb++] = m;
       buf[nb++] = sd;
       if (!m || (sc >= 0 && !sd)) { st = GD_ERR_NOMEM; break; }
-      s[ns] = (gdPlotSeries){x, m, sd, t->nrows - 1, labels[k], GD_LINE_SOLID, k};
+      s[ns] = (gdPlotSeries){x, m, sd, t->nrows - 1, labels[k], k == 0 ? GD_LINE_DASHED : GD_LINE_SOLID, k};
       ns++;
     }
     if (st == GD_OK && ns > 0) {
-      char title[256], ylabel[300], fname[256], caption[400];
+      char title[256], ylabel[300], fname[256], caption[1024];
       snprintf(title, sizeof title, "%.*s", (int)stem_len, stem);
       for (char* q = title; *q; q++) if (*q == '_') *q = ' ';
       snprintf(ylabel, sizeof ylabel, "%s (%s)", title, unit_text(u));
@@ -284,13 +373,30 @@ static gdStatus cycle_figures(report* r, const textTable* t) {
       if (title[0] >= 'a' && title[0] <= 'z') title[0] = (char)(title[0] - 'a' + 'A');
       snprintf(fname, sizeof fname, "cycle_%.*s", (int)stem_len, stem);
       int kinetic = strstr(title, "moment") || (strstr(title, "power") && u == GD_UNIT_W_KG);
-      snprintf(caption, sizeof caption, "%s over the gait cycle (heel strike to heel strike, 101 points): mean ± SD across %s.%s",
-               title, kinetic ? "the clean force-plate strides" : "strides",
+      char stemz[128], band_note[200] = "";
+      snprintf(stemz, sizeof stemz, "%.*s", (int)stem_len, stem);
+      double nm[GD_NORM_POINTS], nsd[GD_NORM_POINTS], nx[GD_NORM_POINTS], lo[GD_NORM_POINTS], hi[GD_NORM_POINTS];
+      gdPlotExtra xt = {0};
+      if (r->norm && gd_normative_band(r->norm, r->cls, stemz, mean[5] == '_' ? mean + 6 : mean + 5, nm, nsd)) {
+        for (int i = 0; i < GD_NORM_POINTS; i++) nx[i] = 2.0 * i, lo[i] = nm[i] - nsd[i], hi[i] = nm[i] + nsd[i];
+        xt.ref_x = nx, xt.ref_lo = lo, xt.ref_hi = hi, xt.ref_n = GD_NORM_POINTS;
+        xt.ref_label = "normative ±1 SD";
+        snprintf(band_note, sizeof band_note, " Grey: normative mean ± 1 SD (%s, speed class %s; typically developing children).",
+                 gd_normative_source(r->norm), r->cls);
+      }
+      static const int mcol[2] = {0, 1};
+      static const gdLineStyle msty[2] = {GD_LINE_DASHED, GD_LINE_SOLID};
+      static const char* const mlab[2] = {"left toe-off", "right toe-off"};
+      xt.mark_x = r->to_pct, xt.mark_color = mcol, xt.mark_style = msty, xt.mark_label = mlab, xt.nmarks = 2;
+      char counts[120];
+      stride_counts(r, kinetic, counts, sizeof counts);
+      snprintf(caption, sizeof caption, "%s over the gait cycle (heel strike to heel strike, 101 points): mean ± SD across %s (%s; left dashed, right solid; vertical lines: mean toe-off).%s%s",
+               title, kinetic ? "the clean force-plate strides" : "strides", counts, band_note,
                kinetic ? " Three-segment model (foot, shank, thigh) with the measured ground reaction force; net "
                          "internal moment, positive in the sense the name gives; power = moment × joint angular velocity."
                        : "");
       gdPlot p = {title, "gait cycle (%)", ylabel, s, ns, 0, 100, NAN, NAN, NULL, 0, NULL, 0, 0};
-      st = add_figure(r, &p, fname, caption);
+      st = add_figure(r, &p, &xt, fname, caption);
     }
     for (int k = 0; k < nb; k++) gdi_free(buf[k]);
   }
@@ -335,7 +441,7 @@ static gdStatus event_figure(report* r, const textTable* t) {
     }
   if (st == GD_OK && ns > 0) {
     gdPlot p = {"Gait events", "time (s)", "left (1) / right (2)", s, ns, NAN, NAN, 0.4, 2.9, NULL, 0, NULL, 1000, 380};
-    st = add_figure(r, &p, "events", "Detected gait events on a time line (heel strike, toe-off, mid-swing per side).");
+    st = add_figure(r, &p, NULL, "events", "Detected gait events on a time line (heel strike, toe-off, mid-swing per side).");
   }
   gdi_free(tv);
   gdi_free(xs);
@@ -380,7 +486,7 @@ static gdStatus actuator_figures(report* r, const textTable* t) {
     if (st == GD_OK && ns > 0) {
       gdPlot p = {fig ? "Actuator power demand" : "Actuator torque demand", "walking speed (m/s)",
                   fig ? "power (W)" : "torque (N·m)", s, ns, NAN, NAN, NAN, NAN, NULL, 0, NULL, 0, 0};
-      st = add_figure(r, &p, fig ? "actuator_power" : "actuator_torque",
+      st = add_figure(r, &p, NULL, fig ? "actuator_power" : "actuator_torque",
                       fig ? "Peak joint power per stride against walking speed." : "Peak and RMS joint torque per stride against walking speed.");
     }
     for (int k = 0; k < ns; k++) {
@@ -456,18 +562,24 @@ static const cJSON* json_at(const cJSON* j, const char* path) {
   return j;
 }
 
-/* the figures a reader looks for first, when the summary has them */
-static void key_rows(FILE* f, const cJSON* sum) {
-  static const char* const keys[][2] = {
-    {"input", "input"},
-    {"model.source", "segment parameters"},
-    {"synthetic_truth.speed_m_s", "walking speed, truth (m/s)"},
-    {"synthetic_truth.stride_length_m", "stride length, truth (m)"},
+/* the built-in trial's self-checks against its exact truth */
+static const char* const check_keys[][2] = {
     {"gyroscope_check.stride_length_rmse_m", "stride length from gyroscopes, detected events, RMS error (m)"},
     {"gyroscope_check.stride_length_rmse_true_events_m", "stride length from gyroscopes, exact events, RMS error (m)"},
     {"gyroscope_check.velocity_rmse_m_s", "stride velocity from gyroscopes, RMS error (m/s)"},
     {"gyroscope_check.heel_strike.mean_abs_error_ms", "heel strike from gyroscopes, mean |error| (ms)"},
     {"gyroscope_check.toe_off.mean_abs_error_ms", "toe-off from gyroscopes, mean |error| (ms)"},
+};
+
+/* the figures a reader looks for first, when the summary has them */
+static const char* const result_keys[][2] = {
+    {"input", "input"},
+    {"model.source", "segment parameters"},
+    {"synthetic_truth.speed_m_s", "walking speed, truth (m/s)"},
+    {"synthetic_truth.stride_length_m", "stride length, truth (m)"},
+    {"normative.speed_class", "normative speed class (Schwartz et al. 2008)"},
+    {"gait_profile_score_deg.left", "left, sagittal Gait Profile Score (deg)"},
+    {"gait_profile_score_deg.right", "right, sagittal Gait Profile Score (deg)"},
     {"legs.right.knee.peak_torque_Nm", "right knee, peak torque in the actuator window (N·m)"},
     {"legs.right.knee.peak_negative_power_W", "right knee, mean peak negative power (W)"},
     {"legs.right.knee.peak_capacity_swing_pct", "right knee, peak % of strength capacity in swing"},
@@ -490,17 +602,24 @@ static void key_rows(FILE* f, const cJSON* sum) {
     {"legs.left.kinetics.ankle.max_power_W_per_kg", "left ankle, peak power generation, mean clean stride (W/kg)"},
     {"forces.note", "forces: note"},
     {"validity", "validity"},
-  };
-  for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+};
+
+/* table rows of the keys (path, label) the summary has; the number written */
+static int key_rows(FILE* f, const cJSON* sum, const char* const (*keys)[2], size_t nkeys) {
+  int n = 0;
+  for (size_t k = 0; k < nkeys; k++) {
     const cJSON* v = json_at(sum, keys[k][0]);
-    if (!v || !(cJSON_IsNumber(v) || cJSON_IsString(v))) continue;
+    if (!f && v && (cJSON_IsNumber(v) || cJSON_IsString(v))) return 1;
+    if (!f || !v || !(cJSON_IsNumber(v) || cJSON_IsString(v))) continue;
     fputs("<tr><th>", f);
     html_text(f, keys[k][1]);
     fputs("</th><td>", f);
     if (cJSON_IsNumber(v)) fprintf(f, "%.4g", v->valuedouble);
     else html_text(f, v->valuestring);
     fputs("</td></tr>\n", f);
+    n++;
   }
+  return n;
 }
 
 /* read a whole small file (below 64 MB) into a new string; NULL when it
@@ -601,6 +720,12 @@ gdStatus gd_report_html(const char* dir, const char* html_path, const gdReportOp
     if (mkdir(path, 0777) != 0 && errno != EEXIST)
       st = gdi_errf(err, err_sz, GD_ERR_IO, "%s: cannot create the figures directory", path);
   }
+  r->sum = summary;
+  if (st == GD_OK) {
+    load_normative(r);
+    toe_off_pct(r, &str, have_str);
+  }
+  if (st == GD_OK) st = map_figure(r);
   if (st == GD_OK && have_cyc > 0) st = cycle_figures(r, &cyc);
   if (st == GD_OK && have_ev > 0) st = event_figure(r, &ev);
   if (st == GD_OK && have_act > 0) st = actuator_figures(r, &act);
@@ -622,7 +747,7 @@ gdStatus gd_report_html(const char* dir, const char* html_path, const gdReportOp
     fputs("</h1>\n", f);
     if (summary) {
       fputs("<h2>Key results</h2>\n<table class=\"kv\"><tbody>\n", f);
-      key_rows(f, summary);
+      key_rows(f, summary, result_keys, sizeof result_keys / sizeof result_keys[0]);
       fputs("</tbody></table>\n<details><summary>All summary values (summary.json)</summary>\n<table class=\"kv\"><tbody>\n", f);
       json_rows(f, summary, "", 0);
       fputs("</tbody></table></details>\n", f);
@@ -638,6 +763,12 @@ gdStatus gd_report_html(const char* dir, const char* html_path, const gdReportOp
       fputs("</figcaption></figure>\n", f);
     }
     if (summary) force_rows(f, summary);
+    if (summary && key_rows(NULL, summary, check_keys, sizeof check_keys / sizeof check_keys[0])) {
+      fputs("<h2>Validation of the built-in trial</h2>\n<p class=\"note\">The synthetic walker's simulated gyroscopes "
+            "analysed against its exact truth.</p>\n<table class=\"kv\"><tbody>\n", f);
+      key_rows(f, summary, check_keys, sizeof check_keys / sizeof check_keys[0]);
+      fputs("</tbody></table>\n", f);
+    }
     if (have_str > 0) {
       fputs("<h2>Strides</h2>\n", f);
       html_table(f, &str, opt->max_table_rows);
@@ -661,6 +792,7 @@ gdStatus gd_report_html(const char* dir, const char* html_path, const gdReportOp
   if (have_act > 0) text_free(&act);
   cJSON_Delete(summary);
   gdi_free(js);
+  gd_normative_free(r->norm);
   gdi_free(r);
   return st;
 }
