@@ -14,6 +14,7 @@
 
 #include "gaitdyn/app/analyze.h"
 #include "gaitdyn/app/normative.h"
+#include "gaitdyn/app/report.h"
 #include "gaitdyn/gaitdyn.h"
 #include "test.h"
 
@@ -179,6 +180,26 @@ static void test_scores(const char* input, const char* tag, double mass) {
     }
   }
   GD_CHECK(nscores >= 3); /* GTK: the right leg only */
+  /* the report: the MAP chart first, a grey band on every curve that has one */
+  char html[4200];
+  snprintf(html, sizeof html, "%s/page.html", out);
+  int nfig = 0;
+  GD_CHECK_MSG(gd_report_html(out, html, NULL, &nfig, err, sizeof err) == GD_OK, "%s", err);
+  f = fopen(html, "rb");
+  static char page[1 << 24];
+  len = f ? fread(page, 1, sizeof page - 1, f) : 0;
+  if (f) fclose(f);
+  page[len] = 0;
+  const char* first = strstr(page, "Figure 1. ");
+  GD_CHECK(first && !strncmp(first + 10, "Movement analysis profile", 25));
+  int bands = 0;
+  for (const char* q = page; (q = strstr(q, "<figcaption>")); q++) {
+    const char *g = strstr(q, "Grey: normative mean"), *e = strstr(q, "</figcaption>");
+    bands += g && e && g < e;
+  }
+  /* hip, knee, ankle angles; three moments; three powers */
+  GD_CHECK_MSG(bands == 9, "%s: %d figures with a normative band", tag, bands);
+  GD_CHECK(strstr(page, "@page{size:A4") != NULL);
   cJSON_Delete(root);
 }
 

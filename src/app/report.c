@@ -742,7 +742,10 @@ gdStatus gd_report_html(const char* dir, const char* html_path, const gdReportOp
           "h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:1.8em}"
           "figure{margin:1.2em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{color:#444;font-size:.92em}"
           "table{border-collapse:collapse;font-size:.88em}th,td{border:1px solid #ccc;padding:.2em .5em;text-align:right}"
-          "th{background:#f3f3f3}.kv th{text-align:left}.tw{overflow-x:auto}.note{color:#555;font-size:.9em}</style>\n</head><body>\n<h1>", f);
+          "th{background:#f3f3f3}.kv th{text-align:left}.tw{overflow-x:auto}.note{color:#555;font-size:.9em}"
+          "@media print{@page{size:A4;margin:14mm 12mm}body{max-width:none;margin:0;padding:0;font-size:10pt}"
+          "h2{break-after:avoid}figure{break-inside:avoid;margin:.6em 0}figure img{max-width:100%;max-height:120mm;border:0}"
+          "tr{break-inside:avoid}.tw{overflow:visible}details{display:none}table{font-size:8pt}}</style>\n</head><body>\n<h1>", f);
     html_text(f, title);
     fputs("</h1>\n", f);
     if (summary) {
