@@ -373,14 +373,15 @@ static gdStatus cycle_figures(report* r, const textTable* t) {
       if (title[0] >= 'a' && title[0] <= 'z') title[0] = (char)(title[0] - 'a' + 'A');
       snprintf(fname, sizeof fname, "cycle_%.*s", (int)stem_len, stem);
       int kinetic = strstr(title, "moment") || (strstr(title, "power") && u == GD_UNIT_W_KG);
-      char stemz[128], band_note[200] = "";
+      char stemz[128], band_note[200] = "", ref_label[128];
       snprintf(stemz, sizeof stemz, "%.*s", (int)stem_len, stem);
       double nm[GD_NORM_POINTS], nsd[GD_NORM_POINTS], nx[GD_NORM_POINTS], lo[GD_NORM_POINTS], hi[GD_NORM_POINTS];
       gdPlotExtra xt = {0};
       if (r->norm && gd_normative_band(r->norm, r->cls, stemz, mean[5] == '_' ? mean + 6 : mean + 5, nm, nsd)) {
         for (int i = 0; i < GD_NORM_POINTS; i++) nx[i] = 2.0 * i, lo[i] = nm[i] - nsd[i], hi[i] = nm[i] + nsd[i];
         xt.ref_x = nx, xt.ref_lo = lo, xt.ref_hi = hi, xt.ref_n = GD_NORM_POINTS;
-        xt.ref_label = "normative ±1 SD";
+        snprintf(ref_label, sizeof ref_label, "%s %s, mean ±1 SD", gd_normative_source(r->norm), r->cls);
+        xt.ref_label = ref_label;
         snprintf(band_note, sizeof band_note, " Grey: normative mean ± 1 SD (%s, speed class %s; typically developing children).",
                  gd_normative_source(r->norm), r->cls);
       }
