@@ -43,7 +43,7 @@ typedef struct gdiKinInput {
   gdC3dGrf c3d;          /* C3D plates: zeroing and contacts (nplates 0 for other sources) */
   double file_mass_kg;   /* body mass stored in the file, NaN when none */
   char source[256];      /* where the forces came from, in words */
-  char note[256];        /* why there are no kinetics although there are forces ("" otherwise) */
+  char note[600];        /* why there are no kinetics although there are forces ("" otherwise) */
 } gdiKinInput;
 
 /* one leg's whole-cycle kinetics and strides */
