@@ -70,7 +70,8 @@ check_symbols() {
 
 # what the core may take from the C library besides libm: string and
 # formatting functions that touch no stream, no heap and no system call
-core_allowed='^(acos|asin|atan|atan2|cos|cosh|exp|expm1|fabs|floor|ceil|fmod|hypot|log|log1p|lround|pow|sin|sincos|sinh|sqrt|tan|tanh|round|trunc|copysign|fmax|fmin|nan)f?$|^_ZGV[a-zA-Z]+N[0-9]+v+_[a-z]+f?$|^(memset|memcpy|memmove|memcmp|strcmp|strncmp|strlen|strstr|strchr|snprintf|vsnprintf)$|^(_GLOBAL_OFFSET_TABLE_|__stack_chk_fail|__cpu_indicator_init|__cpu_model)$'
+# (and, in a sanitizer build, the sanitizers' own instrumentation hooks)
+core_allowed='^(acos|asin|atan|atan2|cos|cosh|exp|expm1|fabs|floor|ceil|fmod|hypot|log|log1p|lround|pow|sin|sincos|sinh|sqrt|tan|tanh|round|trunc|copysign|fmax|fmin|nan)f?$|^_ZGV[a-zA-Z]+N[0-9]+v+_[a-z]+f?$|^(memset|memcpy|memmove|memcmp|strcmp|strncmp|strlen|strstr|strchr|snprintf|vsnprintf)$|^(_GLOBAL_OFFSET_TABLE_|__stack_chk_fail|__cpu_indicator_init|__cpu_model)$|^__(asan|ubsan|lsan|sanitizer|sancov)_'
 
 check_core() {
   local lib=$1 links=$2 bad=0 s
