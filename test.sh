@@ -8,7 +8,8 @@
 #      same suite under AddressSanitizer + UndefinedBehaviorSanitizer;
 #   3. a representative subset of the CLI golden tests with the gaitdyn binary
 #      under valgrind memcheck (every command's success path on real data and
-#      its binary/truncated-input error paths; no leak, no invalid access;
+#      its binary/truncated-input error paths, the force-plate and tuning paths;
+#      no leak, no invalid access;
 #      the whole CLI suite: scripts/memcheck.sh, about 2 h).
 # Tests that need ../shared/data report SKIP when it is absent.
 # GD_SKIP_SANITIZERS=1 skips step 2, GD_SKIP_MEMCHECK=1 step 3 (quick local runs).
@@ -58,5 +59,6 @@ if [ "${GD_SKIP_MEMCHECK:-0}" != 1 ]; then
     simulate_hip_csv gyro_gtk gyro_walk gyro_sto_walk gyro_sto_bad_truncated gyro_sto_analyze_bad \
     convert_mot_csv convert_trc_csv c3d_convert_encodings \
     info_c3d_all 'hostile_*_binary' 'hostile_*_truncated' hostile_report_cycle_binary \
-    hostile_inverse_large
+    hostile_inverse_large analyze_c3d analyze_gtk_kinetics inverse_gtk_kinetics c3d_inverse_kinetics \
+    inverse_bad_grf_columns tune_gtk
 fi
