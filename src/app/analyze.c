@@ -499,6 +499,19 @@ static gdStatus make_dir(const char* path, char* err, size_t err_sz) {
   return gdi_errf(err, err_sz, GD_ERR_IO, "%s: cannot create the results directory (%s)", path, strerror(errno));
 }
 
+/* write the table t to dir/name with precision significant digits when st
+ * is GD_OK, free it, and return the status */
+static gdStatus write_table(const char* dir, const char* name, gdTable* t, int precision, gdStatus st, char* err,
+                            size_t err_sz) {
+  char path[4096];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  gdWriteOptions wo = gd_write_default_options;
+  wo.precision = precision;
+  if (st == GD_OK) st = gd_csv_write(t, path, &wo, err, err_sz);
+  gd_table_free(t);
+  return st;
+}
+
 /* timeseries.csv: per-sample results of the legs present */
 static gdStatus write_timeseries(const char* dir, const legRes* L, const char* model_desc, char* err,
                                  size_t err_sz) {
@@ -548,13 +561,7 @@ static gdStatus write_timeseries(const char* dir, const legRes* L, const char* m
     st = gd_table_set_meta(t, "note", L[0].whole_cycle || L[1].whole_cycle
                                           ? "two-link model without ground reaction: torques hold in swing; stance values are those of a free leg; capacity from the three-segment moments over the clean strides (kinetics.csv)"
                                           : "two-link model without ground reaction: torques hold in swing; stance values are those of a free leg");
-  char path[4096];
-  snprintf(path, sizeof path, "%s/timeseries.csv", dir);
-  gdWriteOptions wo = gd_write_default_options;
-  wo.precision = 9;
-  if (st == GD_OK) st = gd_csv_write(t, path, &wo, err, err_sz);
-  gd_table_free(t);
-  return st;
+  return write_table(dir, "timeseries.csv", t, 9, st, err, err_sz);
 }
 
 /* cycle.csv: 101-point curves per side: the two-link quantities and
@@ -613,13 +620,7 @@ static gdStatus write_cycle(const char* dir, const legRes* L, char* err, size_t 
                            "three-segment net internal moments (N·m/kg) and powers (W/kg) over the clean strides; "
                            "hip/knee torque and capacity of a leg with clean strides are the three-segment ones over "
                            "its run of consecutive clean strides");
-  char path[4096];
-  snprintf(path, sizeof path, "%s/cycle.csv", dir);
-  gdWriteOptions wo = gd_write_default_options;
-  wo.precision = 7;
-  if (st == GD_OK) st = gd_csv_write(t, path, &wo, err, err_sz);
-  gd_table_free(t);
-  return st;
+  return write_table(dir, "cycle.csv", t, 7, st, err, err_sz);
 }
 
 /* kinetics.csv: the three-segment results per sample of the legs that have
@@ -688,13 +689,7 @@ static gdStatus write_kinetics(const char* dir, const legRes* L, const gdiKinInp
     st = gd_table_set_meta(t, "convention",
                            "net internal joint moments, positive sense in the name (hip flexion, knee flexion, ankle "
                            "plantarflexion); power = moment x joint angular velocity; sagittal plane (forward, up)");
-  char path[4096];
-  snprintf(path, sizeof path, "%s/kinetics.csv", dir);
-  gdWriteOptions wo = gd_write_default_options;
-  wo.precision = 7;
-  if (st == GD_OK) st = gd_csv_write(t, path, &wo, err, err_sz);
-  gd_table_free(t);
-  return st;
+  return write_table(dir, "kinetics.csv", t, 7, st, err, err_sz);
 }
 
 /* events.csv from the gyroscope events ev[nev] (synthetic check or a
