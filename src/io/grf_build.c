@@ -143,7 +143,7 @@ static gdStatus sample(const gdTable* t, const gdiWrench* w, size_t nw, int up, 
   int loaded = 0;
   F[0] = F[1] = F[2] = 0;
   for (size_t k = 0; k < nw; k++) {
-    double Fi[3], Pi[3], Ti[3], r[3], c[3];
+    double Fi[3], Pi[3] = {0, 0, 0}, Ti[3] = {0, 0, 0}, r[3], c[3]; /* set by wrench_at when it succeeds */
     force_at(t, &w[k], i, Fi);
     if (!(Fi[up] > thr)) continue;
     GD_TRY(wrench_at(t, &w[k], i, up, Fi, Pi, Ti, err, err_sz));
