@@ -31,15 +31,20 @@
  * with the foot rules. Printed per variant: HS and TO mean |error|, bias,
  * SD, missed, extra, stride-time error; and per foot how far the shank
  * gyroscope's heel strikes sit from the heel pressure and from the shank
- * accelerometer's impact (the spread of those offsets across the feet). */
+ * accelerometer's impact (the spread of those offsets across the feet); and
+ * the toe-off markers of to_markers.h (thigh + shank, shank only) against the
+ * toe release at 10/20/30 % and against the foot IMU's toe-offs at the same
+ * contacts, with each marker's own SD by a three-cornered hat. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "gaitdyn/gyro/gait.h"
 #include "marpino_data.h"
 #include "test.h"
+#include "to_markers.h"
 
 
 #define MAXREF 16
@@ -268,6 +273,24 @@ static double impact_peak_lag(const double* acc, size_t n, double t0, double rat
   return t0 + (double)best / rate - t;
 }
 
+/* the markers of to_markers.h at each contact's toe-off of variant v (0 thigh + shank, 1 shank only)
+ * of one foot: mto[k] the toe-off matched to contact k (NaN: none), out[k] its markers */
+static void foot_markers(double (*out)[TOM_N], const gdGaitResult* r, int s, int v, const double* mto, int nto) {
+  size_t n = r->n;
+  double* w = malloc(2 * n * sizeof *w);
+  double* wt = w + n;
+  GD_CHECK(gd_filter_zerolag(w, r->w[s][GD_SHANK], n, GD_LOWPASS, 2, 30.0, r->rate_hz) == GD_OK);
+  if (v == 0) GD_CHECK(gd_filter_zerolag(wt, r->w[s][GD_THIGH], n, GD_LOWPASS, 2, 30.0, r->rate_hz) == GD_OK);
+  for (int k = 0; k < nto; k++) {
+    double t_ms = NAN;
+    for (size_t e = 0; e < r->nev && isnan(t_ms); e++)
+      if (r->ev[e].side == s && r->ev[e].type == GD_EVENT_MS && r->ev[e].time > mto[k]) t_ms = r->ev[e].time;
+    for (int m = 0; m < TOM_N; m++) out[k][m] = NAN;
+    if (!isnan(mto[k]) && !isnan(t_ms)) tom_markers(out[k], w, v == 0 ? wt : NULL, n, r->t0, r->rate_hz, mto[k], t_ms);
+  }
+  free(w);
+}
+
 static void print_stats(const char* what, const stats* s) {
   printf("  %s: n %d, mean |error| %.1f ms, bias %+.1f ms, SD %.1f ms, missed %d, extra %d\n", what, s->n,
          1e3 * mean_abs(s), 1e3 * bias(s), 1e3 * sd(s), s->missed, s->extra);
@@ -295,6 +318,11 @@ int main(void) {
   double off_pr[2 * MARPINO_NTRIAL], off_acc[2 * MARPINO_NTRIAL];
   int nfoot = 0;
   stats to_vs_foot = {0}; /* shank-only TO minus the foot rules' TO of the same contact */
+  /* toe-off markers (to_markers.h) of thigh + shank [0] and shank only [1] against the toe release at
+   * each threshold [0..NTHR) and the foot IMU's toe-off [NTHR], grouped by foot */
+  static tomStats tom_st[2][TOM_N][NTHR + 1];
+  static double mk[2][2][MAXREF][TOM_N]; /* [variant][side][contact]: this trial's markers */
+  static tomStats foot_p[NTHR];          /* the foot IMU's toe-off against the toe release, by foot */
   double floor_sum = 0; /* sum over feet of n·|mean offset|: the error left with no scatter within a foot */
   int floor_n = 0;
   for (size_t tr = 0; tr < MARPINO_NTRIAL; tr++) {
@@ -373,6 +401,16 @@ int main(void) {
           within_ss[v] += f.sum2 - f.n * m * m, within_df[v] += f.n - 1;
         }
         score(&to[v][0], &r, s, GD_EVENT_TO, R->to[0], R->nto, R->first_land, R->land, 0.3, mto);
+        int foot = (int)tr * 2 + s;
+        if (v <= 1) {
+          foot_markers(mk[v][s], &r, s, v, mto, R->nto);
+          for (int k = 0; k < R->nto; k++)
+            for (int m = 0; m < TOM_N; m++)
+              for (int q = 0; q < NTHR; q++) tom_add(&tom_st[v][m][q], foot, mk[v][s][k][m] - R->to[q][k]);
+        }
+        for (int k = 0; k < R->nto && v == 3; k++)
+          for (int u = 0; u < 2; u++)
+            for (int m = 0; m < TOM_N; m++) tom_add(&tom_st[u][m][NTHR], foot, mk[u][s][k][m] - mto[k]);
         /* the shank's toe-offs against the foot IMU's (foot rules) at the same contacts */
         for (int k = 0; k < R->nto; k++) {
           if (v == 1) shank_to[s][k] = mto[k];
@@ -382,6 +420,7 @@ int main(void) {
           stats other = {0};
           score(&other, &r, s, GD_EVENT_TO, R->to[q], R->nto, R->first_land, R->land, 0.3, mto);
           merge(&to[v][q], &other);
+          for (int k = 0; k < R->nto && v == 3; k++) tom_add(&foot_p[q], foot, mto[k] - R->to[q][k]);
         }
         for (int k = 0; k + 1 < R->nhs; k++) {
           if (v == 0 && !isnan(R->hs[k]) && !isnan(R->hs[k + 1])) nstride_ref++;
@@ -425,6 +464,47 @@ int main(void) {
          "bias %+.1f ms, SD %.1f ms\n", to_vs_foot.n, 1e3 * bias(&to_vs_foot), 1e3 * sd(&to_vs_foot));
   printf("  shank only with each foot's mean offset and no scatter within a foot: HS mean |error| %.1f ms\n",
          1e3 * floor_sum / (floor_n ? floor_n : 1));
+  /* the toe-off markers: bias / SD (SD within a foot / SD of the feet's means), ms */
+  tomSummary ts[2][TOM_N][NTHR + 1];
+  static const int qs[4] = {0, 2, 3, NTHR};
+  printf("toe-off markers, bias / SD (SD within a foot / across the feet's means), ms, against the toe release at "
+         "10 %%, 20 %%, 30 %% and the foot IMU's toe-off (foot rules):\n");
+  for (int u = 0; u < 2; u++) {
+    printf("  %s:\n", vname[u]);
+    for (int m = 0; m < TOM_N; m++) {
+      for (int q = 0; q <= NTHR; q++) ts[u][m][q] = tom_summary(&tom_st[u][m][q]);
+      if (!ts[u][m][0].n) continue;
+      printf("    %-23s n %3d", tom_name[m], ts[u][m][0].n);
+      for (int j = 0; j < 4; j++) {
+        const tomSummary* x = &ts[u][m][qs[j]];
+        printf(" | %+6.1f / %4.1f (%4.1f / %4.1f)", 1e3 * x->bias, 1e3 * x->sd, 1e3 * x->within, 1e3 * x->across);
+      }
+      printf("\n");
+    }
+  }
+  /* three-cornered hat: three time series with independent errors give each one's own variance from
+   * their pairwise differences (marker - 30 % release, marker - foot rule, foot rule - 30 % release) */
+  tomSummary fp30 = tom_summary(&foot_p[3]);
+  printf("  foot IMU's toe-off (foot rules) against the 30 %% release: n %d, %+.1f / %.1f ms (%.1f / %.1f)\n", fp30.n,
+         1e3 * fp30.bias, 1e3 * fp30.sd, 1e3 * fp30.within, 1e3 * fp30.across);
+  double own[2][TOM_N][2]; /* [variant][marker][all, within a foot], s */
+  printf("three-cornered hat (marker, 30 %% toe release, foot IMU's toe-off; independent errors assumed), ms: "
+         "own SD of the marker, of the release, of the foot rule (within a foot in brackets):\n");
+  for (int u = 0; u < 2; u++)
+    for (int m = 0; m < TOM_N; m++) {
+      const tomSummary *a = &ts[u][m][3], *c = &ts[u][m][NTHR];
+      if (!a->n) continue;
+      double x[2][3]; /* [all, within][marker, release, foot] variances */
+      for (int j = 0; j < 2; j++) {
+        double kp = j ? a->within : a->sd, kf = j ? c->within : c->sd, fp = j ? fp30.within : fp30.sd;
+        x[j][0] = 0.5 * (kp * kp + kf * kf - fp * fp), x[j][1] = 0.5 * (kp * kp + fp * fp - kf * kf);
+        x[j][2] = 0.5 * (kf * kf + fp * fp - kp * kp);
+      }
+      for (int j = 0; j < 2; j++) own[u][m][j] = sqrt(fmax(0.0, x[j][0]));
+      printf("  %-13s %-23s %5.1f (%4.1f) | %5.1f (%4.1f) | %5.1f (%4.1f)\n", u ? "shank only" : "thigh + shank",
+             tom_name[m], 1e3 * sqrt(fmax(0.0, x[0][0])), 1e3 * sqrt(fmax(0.0, x[1][0])), 1e3 * sqrt(fmax(0.0, x[0][1])),
+             1e3 * sqrt(fmax(0.0, x[1][1])), 1e3 * sqrt(fmax(0.0, x[0][2])), 1e3 * sqrt(fmax(0.0, x[1][2])));
+    }
   /* the reference itself: at most the 144 contacts PROVENANCE counts in the walks, most of them */
   GD_CHECK(nref_hs + untimed >= 140 && nref_hs + untimed <= 144);
   GD_CHECK(nstride_ref >= 100);
@@ -446,5 +526,22 @@ int main(void) {
   GD_CHECK(stt[2].st_abs / stt[2].st_n < 0.0105);
   /* the two shank sensors agree foot by foot far better than either agrees with the heel pressure */
   GD_CHECK(nfoot == 38 && sd_of(off_acc, nfoot) < 0.5 * sd_of(off_pr, nfoot));
+  /* toe-off markers (docs/gyro.md §4.2): every one found at every contact; the valley is the detector's
+   * toe-off; regression bounds on the measured values */
+  for (int u = 0; u < 2; u++)
+    for (int m = 0; m < TOM_N - (u == 1); m++)
+      GD_CHECK_MSG(ts[u][m][0].n == to[u][0].n && ts[u][m][NTHR].n == to_vs_foot.n, "%s: %d", tom_name[m], ts[u][m][0].n);
+  GD_CHECK(fabs(ts[1][TOM_VALLEY][0].bias - bias(&to[1][0])) < 1e-9 && fabs(ts[1][TOM_VALLEY][0].sd - sd(&to[1][0])) < 1e-9);
+  /* thigh + shank, the knee's flexion-rate peak: near zero offset from the 30 % release and from the
+   * foot IMU's toe-off, with a smaller SD than the valley's against both */
+  const tomSummary *k30 = &ts[0][TOM_KNEE][3], *kf = &ts[0][TOM_KNEE][NTHR];
+  GD_CHECK(fabs(k30->bias) < 0.010 && k30->sd < 0.024 && k30->within < 0.013);
+  GD_CHECK(k30->sd < ts[0][TOM_VALLEY][3].sd - 0.008 && ts[0][TOM_KNEE][0].sd < ts[0][TOM_VALLEY][0].sd - 0.006);
+  GD_CHECK(fabs(kf->bias) < 0.006 && kf->sd < 0.030 && kf->sd < ts[0][TOM_VALLEY][NTHR].sd - 0.008);
+  GD_CHECK(own[0][TOM_KNEE][0] < 0.020 && own[0][TOM_KNEE][0] < own[1][TOM_VALLEY][0] - 0.010);
+  /* shank only: the zero crossing is the steadiest shank marker, ~0.1 s after the 30 % release */
+  const tomSummary* z30 = &ts[1][TOM_ZC][3];
+  GD_CHECK(z30->sd < 0.027 && z30->within < 0.014 && z30->bias > 0.090);
+  for (int m = 0; m < TOM_N - 1; m++) GD_CHECK_MSG(ts[1][m][3].sd > 0.025, "%s: SD %.4f s", tom_name[m], ts[1][m][3].sd);
   return gd_test_result();
 }

@@ -6,17 +6,22 @@
  * 3-D sensor rotations, with out-of-plane motion, white noise, bias and bias
  * drift; axis, sign and events are then found blind and compared with the
  * force-plate contacts (and, apart, with the C3D files' labelled events that
- * no plate confirms). Numbers are printed for docs/gyro.md. */
+ * no plate confirms). Also the toe-off markers of to_markers.h against the
+ * plates' toe-offs, and on the normative mean curves of five speed classes
+ * against their foot-off. Numbers are printed for docs/gyro.md. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "gaitdyn/core/events_stream.h"
 #include "gaitdyn/gyro/events.h"
+#include "gaitdyn/gyro/filter_zerolag.h"
 #include "gaitdyn/gyro/imu.h"
 #include "gaitdyn/gyro/virtual_imu.h"
+#include "gyro/synth_norms.h"
 #include "gyro_testdata.h"
 #include "test.h"
+#include "to_markers.h"
 
 #define DEG (M_PI / 180.0)
 #define HS_BOUND 0.025 /* s */
@@ -127,6 +132,38 @@ static double angle_between(const double a[3], const double b[3]) {
 /* one blind run on one leg of a trial */
 static gdEventSettings g_es;          /* offline settings under test */
 static gdEventStreamSettings g_ss;    /* streaming settings under test */
+static tomStats g_tom[TOM_N];         /* toe-off markers against the plates, grouped by subject */
+static int g_subject;                 /* the trial's subject (its index) */
+
+/* the toe-off markers (to_markers.h) of each plate toe-off the detector found (within 0.15 s, as
+ * scored): the shank markers on w, the knee's on the hinge axes' rates ws, wt (all 30 Hz low-passed
+ * here, as in the detector) */
+static void plate_markers(const gtLeg* L, const gdEvent* ev, size_t nev, double* w, double* ws, double* wt,
+                          size_t n, double t0, double rate) {
+  double t_end = t0 + (double)(n - 1) / rate;
+  for (double* y = w; y; y = y == w ? ws : y == ws ? wt : NULL)
+    GD_CHECK(gd_filter_zerolag(y, y, n, GD_LOWPASS, 2, 30.0, rate) == GD_OK);
+  for (size_t i = 0; i < L->ntruth; i++) {
+    const gdEvent* e = &L->truth[i];
+    int swing = 0; /* evaluable as gt_score_sel: a plate toe-off with its swing's heel strike seen */
+    for (size_t j = 0; j < L->ntruth; j++) swing |= L->truth[j].type == GD_EVENT_HS && L->truth[j].time > e->time;
+    if (e->type != GD_EVENT_TO || !L->fp[i] || !swing || e->time < t0 + 0.1 || e->time > t_end - 0.15) continue;
+    long to = -1, ms = -1;
+    for (size_t j = 0; j < nev; j++) {
+      if (ev[j].type == GD_EVENT_TO && fabs(ev[j].time - e->time) < 0.15 &&
+          (to < 0 || fabs(ev[j].time - e->time) < fabs(ev[to].time - e->time)))
+        to = (long)j;
+    }
+    for (size_t j = to >= 0 ? (size_t)to : nev; j < nev && ms < 0; j++)
+      if (ev[j].type == GD_EVENT_MS) ms = (long)j;
+    if (ms < 0) continue;
+    double m[TOM_N], k[TOM_N];
+    tom_markers(m, w, NULL, n, t0, rate, ev[to].time, ev[ms].time);
+    tom_markers(k, ws, wt, n, t0, rate, ev[to].time, ev[ms].time);
+    m[TOM_KNEE] = k[TOM_KNEE];
+    for (int c = 0; c < TOM_N; c++) tom_add(&g_tom[c], g_subject, m[c] - e->time);
+  }
+}
 
 static void run_leg(runStats* rs, const gtTrial* tr, int l, unsigned long long* seed,
                     double noise_dps, double bias_dps, int print) {
@@ -180,6 +217,13 @@ static void run_leg(runStats* rs, const gtTrial* tr, int l, unsigned long long* 
   double t_end = tr->t0 + (double)(n - 1) / tr->rate;
   gt_score_sel(&rs->off, ev, nev, L->truth, L->ntruth, L->fp, 1, tr->partial, tr->t0, t_end, 0.15);
   gt_score_sel(&rs->lab, ev, nev, L->truth, L->ntruth, L->fp, 0, tr->partial, tr->t0, t_end, 0.15);
+  {
+    static double wf[GT_MAXN], ws[GT_MAXN], wt[GT_MAXN];
+    memcpy(wf, w, n * sizeof *wf);
+    gd_imu_project(ws, sxyz, n, hs_.axis, NULL);
+    gd_imu_project(wt, txyz, n, ht.axis, NULL);
+    plate_markers(L, ev, nev, wf, ws, wt, n, tr->t0, tr->rate);
+  }
 
   /* streaming on the same projected signal */
   gdEventStreamSettings ss2 = g_ss;
@@ -261,9 +305,11 @@ static void evidence(double smooth_hz, int runs, int check) {
   runStats all, brief; /* brief: the axis maxima of the C3D trials (2.5-4.9 s) */
   memset(&all, 0, sizeof all);
   memset(&brief, 0, sizeof brief);
+  memset(g_tom, 0, sizeof g_tom);
   unsigned long long seed = 12345;
   for (int t = 0; t < NTRIALS; t++) {
     const gtTrial* tr = &g_trials[t];
+    g_subject = t;
     for (int l = 0; l < tr->nleg; l++) {
       runStats one;
       memset(&one, 0, sizeof one);
@@ -300,6 +346,27 @@ static void evidence(double smooth_hz, int runs, int check) {
   printf("ALL axis error max (C3D trials): PCA shank %.2f deg, thigh %.2f deg; hinge shank %.2f, thigh %.2f deg\n",
          brief.axis_err_max, brief.thigh_err_max, brief.hinge_shank_max, brief.hinge_thigh_max);
   printf("ALL wrong signs %d of %d runs\n", all.sign_wrong, all.runs);
+  tomSummary ts[TOM_N];
+  printf("toe-off markers against the plates (toe-offs x 20 mountings), ms: each subject's mean (");
+  for (int t = 0; t < NTRIALS; t++) printf("%s%s", t ? ", " : "", g_trials[t].name);
+  printf("); all: bias / SD; spread of the subjects' means; range of the toe-offs\n");
+  for (int m = 0; m < TOM_N; m++) {
+    ts[m] = tom_summary(&g_tom[m]);
+    printf("  %-23s", tom_name[m]);
+    for (int t = 0; t < NTRIALS; t++) printf(" %+6.1f", g_tom[m].n[t] ? 1e3 * g_tom[m].s[t] / g_tom[m].n[t] : NAN);
+    printf(" | n %3d, %+6.1f / %4.1f | %5.1f | %+.0f..%+.0f\n", ts[m].n, 1e3 * ts[m].bias, 1e3 * ts[m].sd,
+           1e3 * (ts[m].hi - ts[m].lo), 1e3 * g_tom[m].emin, 1e3 * g_tom[m].emax);
+  }
+  if (!check) return;
+  /* every plate toe-off gets every marker, the valley is the detector's toe-off; the knee's
+   * flexion-rate peak stays near zero offset and its subjects spread less than the valley's; the
+   * zero crossing spreads least but ~60 ms late (regression bounds, docs/gyro.md §4.2) */
+  for (int m = 0; m < TOM_N; m++) GD_CHECK_MSG(ts[m].n == all.off.n_match[1], "%s: %d", tom_name[m], ts[m].n);
+  GD_CHECK(fabs(ts[TOM_VALLEY].bias - all.off.sum_signed[1] / all.off.n_match[1]) < 1e-9);
+  GD_CHECK(fabs(ts[TOM_KNEE].bias) < 0.020 && ts[TOM_KNEE].sd < 0.022);
+  GD_CHECK(ts[TOM_KNEE].hi - ts[TOM_KNEE].lo < 0.065);
+  GD_CHECK(ts[TOM_KNEE].hi - ts[TOM_KNEE].lo < 0.7 * (ts[TOM_VALLEY].hi - ts[TOM_VALLEY].lo));
+  GD_CHECK(ts[TOM_ZC].hi - ts[TOM_ZC].lo < 0.040 && ts[TOM_ZC].bias > 0.050);
   if (!check) return;
   GD_CHECK_EQ_INT(all.sign_wrong, 0);
   /* PCA alone: the shank axis within 8 deg; the thigh PCA axis is biased by
@@ -331,6 +398,76 @@ static void evidence(double smooth_hz, int runs, int check) {
   }
 }
 
+/* ------------------------------------------------------------------------ */
+/* the toe-off markers on the normative mean curves of five speed classes
+ * (Schwartz et al. 2008, children, synth_norms.h: thigh from the vertical and
+ * knee flexion, Fourier fits), against each class's mean foot-off
+ * (normative-gait/schwartz2008_cycle_events.csv), in % of the gait cycle:
+ * from very slow (foot-off at 68 %) to very fast walking (56 %). The curves
+ * are ensemble means (smoother than one walker's), so this checks how each
+ * marker's offset moves with the speed, not its accuracy. The cycle is given
+ * 1.1 s (the windows of the detector and of the knee marker are in s). */
+static double fourier(const double* c, double x, int deriv) {
+  double y = deriv ? 0.0 : c[0];
+  for (int k = 1; k <= SYNTH_NORM_HARMONICS; k++) {
+    double a = 2 * M_PI * k * x;
+    y += deriv ? 2 * M_PI * k * (-c[2 * k - 1] * sin(a) + c[2 * k] * cos(a)) : c[2 * k - 1] * cos(a) + c[2 * k] * sin(a);
+  }
+  return y;
+}
+
+static void normative_speeds(double offset[SYNTH_NORM_CLASSES][TOM_N]) {
+  static const char* const cls[SYNTH_NORM_CLASSES] = {"VerySlow", "Slow", "Free", "Fast", "VeryFast"};
+  double fo[SYNTH_NORM_CLASSES];
+  FILE* f = fopen(gd_test_path("normative-gait/schwartz2008_cycle_events.csv"), "r");
+  GD_CHECK(f != NULL);
+  if (!f) return;
+  char line[256];
+  while (fgets(line, sizeof line, f))
+    for (int c = 0; c < SYNTH_NORM_CLASSES; c++) {
+      char key[64];
+      snprintf(key, sizeof key, "Schwartz2008,%s,Ipsilateral Foot Off,", cls[c]);
+      if (!strncmp(line, key, strlen(key))) fo[c] = atof(line + strlen(key));
+    }
+  fclose(f);
+  enum { NC = 5, RATE = 100 };
+  const double T = 1.1;
+  static double ws[NC * 110], wt[NC * 110];
+  size_t n = (size_t)(NC * T * RATE);
+  printf("toe-off markers on the normative mean curves, marker - foot-off, %% of the cycle:\n  %-23s", "");
+  for (int c = 0; c < SYNTH_NORM_CLASSES; c++) printf(" %8s", cls[c]);
+  printf("\n  %-23s", "foot-off");
+  for (int c = 0; c < SYNTH_NORM_CLASSES; c++) printf(" %7.0f%%", fo[c]);
+  printf("\n");
+  for (int c = 0; c < SYNTH_NORM_CLASSES; c++) {
+    for (size_t i = 0; i < n; i++) { /* deg per cycle -> rad/s; shank = thigh - knee flexion */
+      double x = (double)i / (T * RATE);
+      wt[i] = fourier(synth_norm_coef[c][0], x, 1) * DEG / T;
+      ws[i] = wt[i] - fourier(synth_norm_coef[c][1], x, 1) * DEG / T;
+    }
+    gdEvent ev[64];
+    size_t nev = 0;
+    GD_CHECK(gd_events_detect(ev, 64, &nev, ws, n, 0.0, RATE, GD_RIGHT, NULL) == GD_OK);
+    GD_CHECK(gd_filter_zerolag(ws, ws, n, GD_LOWPASS, 2, 30.0, RATE) == GD_OK);
+    GD_CHECK(gd_filter_zerolag(wt, wt, n, GD_LOWPASS, 2, 30.0, RATE) == GD_OK);
+    int found = 0; /* the third cycle's toe-off (away from the ends) */
+    for (size_t e = 0; e + 1 < nev && !found; e++) {
+      if (ev[e].type != GD_EVENT_TO || ev[e + 1].type != GD_EVENT_MS || fabs(ev[e].time / T - 2.0 - fo[c] / 100) > 0.15)
+        continue;
+      double m[TOM_N];
+      tom_markers(m, ws, wt, n, 0.0, RATE, ev[e].time, ev[e + 1].time);
+      for (int k = 0; k < TOM_N; k++) offset[c][k] = 100 * (m[k] / T - 2.0) - fo[c];
+      found = 1;
+    }
+    GD_CHECK_MSG(found, "%s: no toe-off in the third cycle", cls[c]);
+  }
+  for (int k = 0; k < TOM_N; k++) {
+    printf("  %-23s", tom_name[k]);
+    for (int c = 0; c < SYNTH_NORM_CLASSES; c++) printf(" %+8.1f", offset[c][k]);
+    printf("\n");
+  }
+}
+
 int main(void) {
   g_es = gd_events_default_settings;
   g_ss = gd_events_stream_default_settings;
@@ -353,5 +490,17 @@ int main(void) {
     g_ss = gd_events_stream_default_settings;
   }
   evidence(0, 20, 1);
+  double norm[SYNTH_NORM_CLASSES][TOM_N];
+  normative_speeds(norm);
+  /* from very slow to very fast walking every marker's offset from the foot-off moves by 3.9-6.4 %
+   * of the cycle (all later with speed); the knee's stays within +-4 %, the valley leads in all */
+  for (int k = 0; k < TOM_N; k++) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (int c = 0; c < SYNTH_NORM_CLASSES; c++) lo = fmin(lo, norm[c][k]), hi = fmax(hi, norm[c][k]);
+    GD_CHECK_MSG(hi - lo > 3.5 && hi - lo < 7.0, "%s: %.1f %%", tom_name[k], hi - lo);
+    GD_CHECK(norm[0][k] < norm[SYNTH_NORM_CLASSES - 1][k]);
+  }
+  for (int c = 0; c < SYNTH_NORM_CLASSES; c++)
+    GD_CHECK(fabs(norm[c][TOM_KNEE]) < 4.0 && norm[c][TOM_VALLEY] <= 0.05);
   return gd_test_result();
 }
