@@ -2,8 +2,11 @@
 # app: the main job (analyze), its HTML report and figures (PLplot, cJSON)
 gd_layer(app SOURCES
   analyze.c
+  analyze_gyro.c
+  analyze_input.c
   analyze_kinetics.c
   analyze_speed.c
+  analyze_write.c
   normative.c
   plot.c
   report.c
