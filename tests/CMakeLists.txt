@@ -95,6 +95,7 @@ set_tests_properties(install_consumer PROPERTIES LABELS "install")
 
 gd_add_test(test_virtual_imu)
 gd_add_test(test_events)
+gd_add_test(test_events_knee)
 gd_add_test(test_imu)
 gd_add_test(test_temporal)
 gd_add_test(test_events_gaitmap)

@@ -15,20 +15,23 @@
  *    to zero;
  *  - rise10/rise30: 10/30 % of the way from the valley to the swing peak;
  *  - steep: the steepest rise (largest angular acceleration) before the peak;
- *  - knee: the peak of the knee's flexion rate (thigh rate − shank rate)
- *    from 0.1 s before the valley to zc. Physics: in pre-swing the push-off
- *    of the loaded foot drives the knee into flexion; once the toe leaves
- *    nothing drives it any more and the knee's flexion slows (it extends in
- *    late swing), so its flexion rate peaks at the toe-off. On the shank
- *    alone it is where the shank's forward angular acceleration catches up
- *    with the thigh's: after the valley (zero there) on every set but
- *    OpenSim's, whose valley comes 1-30 ms after the plate's toe-off.
+ *  - knee: gd_events_refine_to_knee (events.h), the peak of the knee's
+ *    flexion rate (thigh rate − shank rate) from 0.1 s before the valley to
+ *    zc. Physics: in pre-swing the push-off of the loaded foot drives the knee
+ *    into flexion; once the toe leaves nothing drives it any more and the
+ *    knee's flexion slows (it extends in late swing), so its flexion rate
+ *    peaks at the toe-off. On the shank's rate it is where the shank's
+ *    forward angular acceleration catches up with the thigh's: after the
+ *    valley (zero there) on every set but OpenSim's, whose valley comes
+ *    1-30 ms after the plate's toe-off.
  * Header-only, for tests. */
 #ifndef GAITDYN_TESTS_TO_MARKERS_H
 #define GAITDYN_TESTS_TO_MARKERS_H
 
 #include <math.h>
 #include <stddef.h>
+
+#include "gaitdyn/gyro/events.h"
 
 enum {
   TOM_VALLEY, TOM_ZC, TOM_VZ25, TOM_VZ50, TOM_VZ75, TOM_DEPTH50, TOM_DEPTH75,
@@ -75,15 +78,14 @@ static inline void tom_markers(double out[TOM_N], const double* w, const double*
   for (size_t i = iv + 1; i < ip; i++)
     if (w[i + 1] - w[i - 1] > w[is + 1] - w[is - 1]) is = i;
   out[TOM_STEEP] = t0 + (double)is / rate;
-  if (!wt || isnan(zc)) return;
-  size_t a = iv > (size_t)lround(0.1 * rate) ? iv - (size_t)lround(0.1 * rate) : 1, b = (size_t)zc + 1;
-  size_t ik = a;
-  for (size_t i = a; i <= b; i++)
-    if (wt[i] - w[i] > wt[ik] - w[ik]) ik = i;
-  double frac = 0.0; /* sub-sample by a parabola through the peak and its neighbours */
-  double y0 = wt[ik - 1] - w[ik - 1], y1 = wt[ik] - w[ik], y2 = wt[ik + 1] - w[ik + 1];
-  if (y0 - 2 * y1 + y2 < 0) frac = fmax(-0.5, fmin(0.5, 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2)));
-  out[TOM_KNEE] = t0 + ((double)ik + frac) / rate;
+  if (!wt) return;
+  gdEvent ev[2] = {{.time = t_to, .index = (long)iv, .type = GD_EVENT_TO, .side = GD_RIGHT},
+                   {.time = t_ms, .index = m, .type = GD_EVENT_MS, .side = GD_RIGHT}};
+  gdEventSettings given = gd_events_default_settings;
+  given.ev_lowpass_hz = 0; /* w and wt come filtered */
+  size_t moved = 0;
+  if (gd_events_refine_to_knee(ev, 2, GD_RIGHT, w, wt, n, t0, rate, &given, &moved) == GD_OK && moved == 1)
+    out[TOM_KNEE] = ev[0].time;
 }
 
 /* errors of one marker against one reference, grouped (by foot, or by subject) */

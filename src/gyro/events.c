@@ -380,6 +380,64 @@ done:
 }
 
 /* ======================================================================== */
+/* toe-offs timed by the knee's flexion rate (optional, with a thigh sensor) */
+
+/* fractional sample of the peak of the knee's flexion rate wt − ws from `before` samples before
+ * the toe-off's valley ito to the shank rate's upward zero crossing after it (searched up to
+ * end); NaN: no crossing. ws, wt: filtered rates, end + 1 < n. */
+static double knee_peak(const double* ws, const double* wt, size_t ito, size_t end, size_t before) {
+  size_t zc = ito;
+  while (zc < end && !(ws[zc] < 0 && ws[zc + 1] >= 0)) zc++;
+  if (zc >= end) return NAN;
+  size_t a = ito > before ? ito - before : 1, ik = a;
+  for (size_t i = a; i <= zc + 1; i++)
+    if (wt[i] - ws[i] > wt[ik] - ws[ik]) ik = i;
+  double y0 = wt[ik - 1] - ws[ik - 1], y1 = wt[ik] - ws[ik], y2 = wt[ik + 1] - ws[ik + 1];
+  double den = y0 - 2.0 * y1 + y2, frac = 0.0; /* a parabola through a true maximum only */
+  if (den < 0) frac = fmax(-0.5, fmin(0.5, 0.5 * (y0 - y2) / den));
+  return (double)ik + frac;
+}
+
+gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, const double* w_shank,
+                                  const double* w_thigh, size_t n, double t0, double rate_hz,
+                                  const gdEventSettings* s, size_t* n_refined) {
+  if (n_refined) *n_refined = 0;
+  if ((!ev && nev) || !w_shank || !w_thigh || n < 8 || !(rate_hz > 0)) return GD_ERR_ARG;
+  if (!s) s = &gd_events_default_settings;
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(w_shank[i]) || !isfinite(w_thigh[i])) return GD_ERR_NONFINITE;
+  double* ws = gdi_malloc(2 * n * sizeof *ws);
+  if (!ws) return GD_ERR_NOMEM;
+  double* wt = ws + n;
+  gdStatus st = GD_OK;
+  if (s->ev_lowpass_hz > 0 && s->ev_lowpass_hz < 0.45 * rate_hz) { /* as the detector sees the shank */
+    st = gd_filter_zerolag(ws, w_shank, n, GD_LOWPASS, 2, s->ev_lowpass_hz, rate_hz);
+    if (st == GD_OK) st = gd_filter_zerolag(wt, w_thigh, n, GD_LOWPASS, 2, s->ev_lowpass_hz, rate_hz);
+  } else {
+    memcpy(ws, w_shank, n * sizeof *ws);
+    memcpy(wt, w_thigh, n * sizeof *wt);
+  }
+  size_t before = (size_t)lround(GD_TO_KNEE_BEFORE_S * rate_hz);
+  for (size_t e = 0; e < nev && st == GD_OK; e++) {
+    if (ev[e].side != side || ev[e].type != GD_EVENT_TO || ev[e].index < 1 || ev[e].index > (long)n - 3) continue;
+    size_t end = n - 2; /* the zero crossing comes before this swing's mid-swing */
+    for (size_t j = e + 1; j < nev; j++)
+      if (ev[j].side == side && ev[j].type == GD_EVENT_MS) {
+        if (ev[j].index > ev[e].index && (size_t)ev[j].index < end) end = (size_t)ev[j].index;
+        break;
+      }
+    double k = knee_peak(ws, wt, (size_t)ev[e].index, end, before);
+    if (isnan(k)) continue;
+    ev[e].time = t0 + k / rate_hz;
+    ev[e].index = lround(k);
+    if (n_refined) (*n_refined)++;
+  }
+  gdi_free(ws);
+  if (st == GD_OK) gd_events_sort(ev, nev);
+  return st;
+}
+
+/* ======================================================================== */
 /* strides */
 
 gdStatus gd_events_strides(gdStride* st, size_t cap, size_t* nst, const gdEvent* ev, size_t nev,

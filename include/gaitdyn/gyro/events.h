@@ -132,6 +132,28 @@ GD_API gdStatus gd_events_refine_hs_impact(gdEvent* ev, size_t nev, int side, co
                                            double t0, double rate_hz, double before_s, double after_s,
                                            size_t* n_refined);
 
+/* Optional: toe-offs timed by the knee's flexion rate, for a leg with a thigh and a shank sensor
+ * (docs/gyro.md §4.2). Each toe-off of `side` in ev[0..nev) (as gd_events_detect gives it: its
+ * index is the shank's pre-swing valley) moves to the peak of the thigh rate minus the shank rate,
+ * searched from GD_TO_KNEE_BEFORE_S before the valley to the shank rate's upward zero crossing
+ * after it (before this swing's MS in ev); sub-sample by a parabola. In pre-swing the push-off of
+ * the still-loaded foot drives the knee into flexion; once the toe leaves, nothing drives it and the
+ * flexion slows, so the flexion rate peaks at toe-off. w_shank, w_thigh: the two sagittal rates,
+ * rad/s, forward swing positive (the knee flexes when the shank turns back relative to the thigh),
+ * n samples at rate_hz from t0, both low-passed as the detector does (s->ev_lowpass_hz; 0: used as
+ * given; s NULL: defaults). Toe-offs with no zero crossing before their MS are left. The events are
+ * re-sorted (gd_events_sort); assemble strides afterwards. *n_refined (nullable): toe-offs moved.
+ * Errors: GD_ERR_ARG (NULL, n < 8, rate not positive), GD_ERR_NONFINITE (NaN in a rate),
+ * GD_ERR_NOMEM. Measured (thigh + shank): on 19 real walks against the 30 % toe-pressure release,
+ * bias / SD +5.4 / 22.5 ms (the valley −16.9 / 33.4 ms); against the foot IMU's toe-offs
+ * −2.1 / 27.8 ms (valley −24.4 / 37.9); against force plates on marker-derived rates −15.2 / 19.7 ms
+ * (valley −30.1 / 46.8). gd_gait_analyze does not call it. */
+#define GD_TO_KNEE_BEFORE_S 0.1 /* s: on force-plate data the valley comes up to 30 ms after the toe-off */
+
+GD_API gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, const double* w_shank,
+                                         const double* w_thigh, size_t n, double t0, double rate_hz,
+                                         const gdEventSettings* s, size_t* n_refined);
+
 /* Sort events by time (stable; for merging the legs). */
 GD_API void gd_events_sort(gdEvent* ev, size_t n);
 
