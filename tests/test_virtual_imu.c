@@ -349,13 +349,15 @@ static void evidence(double smooth_hz, int runs, int check) {
   tomSummary ts[TOM_N];
   printf("toe-off markers against the plates (toe-offs x 20 mountings), ms: each subject's mean (");
   for (int t = 0; t < NTRIALS; t++) printf("%s%s", t ? ", " : "", g_trials[t].name);
-  printf("); all: bias / SD; spread of the subjects' means; range of the toe-offs\n");
+  printf("); all: bias / SD (SD within a subject / of the subjects' means); spread of the subjects' means; "
+         "range of the toe-offs\n");
   for (int m = 0; m < TOM_N; m++) {
     ts[m] = tom_summary(&g_tom[m]);
     printf("  %-23s", tom_name[m]);
     for (int t = 0; t < NTRIALS; t++) printf(" %+6.1f", g_tom[m].n[t] ? 1e3 * g_tom[m].s[t] / g_tom[m].n[t] : NAN);
-    printf(" | n %3d, %+6.1f / %4.1f | %5.1f | %+.0f..%+.0f\n", ts[m].n, 1e3 * ts[m].bias, 1e3 * ts[m].sd,
-           1e3 * (ts[m].hi - ts[m].lo), 1e3 * g_tom[m].emin, 1e3 * g_tom[m].emax);
+    printf(" | n %3d, %+6.1f / %4.1f (%4.1f / %4.1f) | %5.1f | %+.0f..%+.0f\n", ts[m].n, 1e3 * ts[m].bias,
+           1e3 * ts[m].sd, 1e3 * ts[m].within, 1e3 * ts[m].across, 1e3 * (ts[m].hi - ts[m].lo), 1e3 * g_tom[m].emin,
+           1e3 * g_tom[m].emax);
   }
   if (!check) return;
   /* every plate toe-off gets every marker, the valley is the detector's toe-off; the knee's
