@@ -210,7 +210,7 @@ static const char* unit_text(gdUnit u) {
 typedef struct figure {
   char file[4096];    /* path of the separate figure file */
   char png[4096];     /* path of the PNG embedded in the page */
-  char caption[1024];
+  char caption[2048];
 } figure;
 
 #define MAX_FIGURES 24
@@ -241,12 +241,11 @@ static gdStatus add_figure(report* r, const gdPlot* p, const gdPlotExtra* xt, co
                            const char* caption) {
   if (r->nfig >= MAX_FIGURES) return GD_OK;
   figure* fg = &r->fig[r->nfig];
-  if (r->pdf && r->nfig == 0) gdi_pdf_heading(r->pdf, "Figures");
   snprintf(fg->file, sizeof fg->file, "%s/figures/%s.%s", r->dir, name, r->opt->figure_ext);
   snprintf(fg->png, sizeof fg->png, "%s/figures/%s.png", r->dir, name);
   snprintf(fg->caption, sizeof fg->caption, "%s", caption);
   GD_TRY(figure_file(p, xt, b, fg->file, r->err, r->err_sz));
-  if (r->pdf) GD_TRY(gdi_pdf_figure(r->pdf, p, xt, b, caption, r->err, r->err_sz));
+  if (r->pdf) GD_TRY(gdi_pdf_figure(r->pdf, r->nfig ? NULL : "Figures", p, xt, b, caption, r->err, r->err_sz));
   else if (strcmp(r->opt->figure_ext, "png") != 0) GD_TRY(figure_file(p, xt, b, fg->png, r->err, r->err_sz));
   r->nfig++;
   return GD_OK;
@@ -301,6 +300,21 @@ static void load_normative(report* r) {
   r->cls = cJSON_IsString(c) ? c->valuestring : gd_normative_class(r->norm, NAN);
 }
 
+/* the speed class as the captions name it, with the trial's dimensionless
+ * speed that chose it (summary.json normative); full: also v and L */
+static void speed_note(const report* r, int full, char* out, size_t sz) {
+  const cJSON* vh = r->sum ? json_at(r->sum, "normative.dimensionless_speed") : NULL;
+  const cJSON* v = r->sum ? json_at(r->sum, "normative.walking_speed_m_s") : NULL;
+  const cJSON* leg = r->sum ? json_at(r->sum, "normative.leg_length_m") : NULL;
+  const char* cls = r->cls ? r->cls : "?";
+  if (!cJSON_IsNumber(vh))
+    snprintf(out, sz, "speed class %s: the trial's walking speed is not known, so the default class", cls);
+  else if (full && cJSON_IsNumber(v) && cJSON_IsNumber(leg))
+    snprintf(out, sz, "speed class %s, the nearest to the trial's dimensionless speed v/√(g·L) = %.3f (v = %.3f m/s, "
+             "L = %.3f m hip to ankle)", cls, vh->valuedouble, v->valuedouble, leg->valuedouble);
+  else snprintf(out, sz, "speed class %s, trial v/√(g·L) = %.3f", cls, vh->valuedouble);
+}
+
 /* the movement analysis profile: GVS per joint and the GPS, per side */
 static gdStatus map_figure(report* r) {
   const cJSON* gvs = r->sum ? json_at(r->sum, "gait_variable_scores_deg") : NULL;
@@ -322,11 +336,12 @@ static gdStatus map_figure(report* r) {
   }
   gdPlotBars b = {"Movement analysis profile", "GVS, GPS (deg)", cat, 4, side, col, 2, v,
                   NAN, NULL, 0, 0};
-  char caption[1024];
+  char caption[1024], speed[320];
+  speed_note(r, 0, speed, sizeof speed);
   snprintf(caption, sizeof caption,
            "Movement analysis profile (Baker et al. 2009): Gait Variable Score of each sagittal joint angle = RMS "
            "difference of the side's mean curve from the normative mean over 0, 2, ..., 100 %% of the cycle (%s, %s); "
-           "GPS = RMS of the GVS shown.", r->norm ? gd_normative_source(r->norm) : "normative data", r->cls ? r->cls : "");
+           "GPS = RMS of the GVS shown.", r->norm ? gd_normative_source(r->norm) : "normative data", speed);
   return add_figure(r, NULL, NULL, &b, "map", caption);
 }
 
@@ -371,7 +386,7 @@ static gdStatus cycle_figures(report* r, const textTable* t) {
       ns++;
     }
     if (st == GD_OK && ns > 0) {
-      char title[256], ylabel[300], fname[256], caption[1024];
+      char title[256], ylabel[300], fname[256], caption[2048];
       snprintf(title, sizeof title, "%.*s", (int)stem_len, stem);
       for (char* q = title; *q; q++) if (*q == '_') *q = ' ';
       snprintf(ylabel, sizeof ylabel, "%s (%s)", title, unit_text(u));
@@ -379,7 +394,7 @@ static gdStatus cycle_figures(report* r, const textTable* t) {
       if (title[0] >= 'a' && title[0] <= 'z') title[0] = (char)(title[0] - 'a' + 'A');
       snprintf(fname, sizeof fname, "cycle_%.*s", (int)stem_len, stem);
       int kinetic = strstr(title, "moment") || (strstr(title, "power") && u == GD_UNIT_W_KG);
-      char stemz[128], band_note[200] = "", ref_label[128];
+      char stemz[128], band_note[512] = "", ref_label[128], speed[320];
       snprintf(stemz, sizeof stemz, "%.*s", (int)stem_len, stem);
       double nm[GD_NORM_POINTS], nsd[GD_NORM_POINTS], nx[GD_NORM_POINTS], lo[GD_NORM_POINTS], hi[GD_NORM_POINTS];
       gdPlotExtra xt = {0};
@@ -388,8 +403,9 @@ static gdStatus cycle_figures(report* r, const textTable* t) {
         xt.ref_x = nx, xt.ref_lo = lo, xt.ref_hi = hi, xt.ref_n = GD_NORM_POINTS;
         snprintf(ref_label, sizeof ref_label, "%s %s, mean ±1 SD", gd_normative_source(r->norm), r->cls);
         xt.ref_label = ref_label;
-        snprintf(band_note, sizeof band_note, " Grey: normative mean ± 1 SD (%s, speed class %s; typically developing children).",
-                 gd_normative_source(r->norm), r->cls);
+        speed_note(r, 0, speed, sizeof speed);
+        snprintf(band_note, sizeof band_note, " Grey: normative mean ± 1 SD (%s, %s; typically developing children).",
+                 gd_normative_source(r->norm), speed);
       }
       static const int mcol[2] = {0, 1};
       static const gdLineStyle msty[2] = {GD_LINE_DASHED, GD_LINE_SOLID};
@@ -399,8 +415,8 @@ static gdStatus cycle_figures(report* r, const textTable* t) {
       stride_counts(r, kinetic, counts, sizeof counts);
       snprintf(caption, sizeof caption, "%s over the gait cycle (heel strike to heel strike, 101 points): mean ± SD across %s (%s; left dashed, right solid; vertical lines: mean toe-off).%s%s",
                title, kinetic ? "the clean force-plate strides" : "strides", counts, band_note,
-               kinetic ? " Three-segment model (foot, shank, thigh) with the measured ground reaction force; net "
-                         "internal moment, positive in the sense the name gives; power = moment × joint angular velocity."
+               kinetic ? " Three-segment model (foot, shank, thigh) and measured ground reaction force; net internal "
+                         "moment, positive as named; power = moment × joint angular velocity."
                        : "");
       gdPlot p = {title, "% gait cycle", ylabel, s, ns, 0, 100, NAN, NAN, NULL, 0, NULL, 0, 0};
       st = add_figure(r, &p, &xt, NULL, fname, caption);
@@ -456,6 +472,135 @@ static gdStatus event_figure(report* r, const textTable* t) {
   return st;
 }
 
+/* the normative stance of the class, % of the cycle (mean, SD): the
+ * "Ipsilateral Foot Off" row of the cycle events file beside the normative
+ * curves (<name>_cycle_events.csv: data/normative/schwartz2008_cycle_events.csv);
+ * 0 when there is none */
+static int normative_stance(const report* r, double* mean, double* sd) {
+  if (!r->norm || !r->cls) return 0;
+  char path[4096], err[256];
+  const char* np = gd_normative_path(r->norm);
+  size_t n = strlen(np);
+  if (n < 4 || strcmp(np + n - 4, ".csv")) return 0;
+  snprintf(path, sizeof path, "%.*s_cycle_events.csv", (int)(n - 4), np);
+  textTable t;
+  if (text_read(path, &t, err, sizeof err) <= 0) return 0;
+  long cc = text_col(&t, "speed_class"), ec = text_col(&t, "event"), mc = text_col(&t, "mean_pct_cycle"),
+       sc = text_col(&t, "sd_pct_cycle");
+  int found = 0;
+  for (size_t i = 1; cc >= 0 && ec >= 0 && mc >= 0 && sc >= 0 && i < t.nrows && !found; i++) {
+    if (strcmp(cell(&t, i, (size_t)cc), r->cls) || strcmp(cell(&t, i, (size_t)ec), "Ipsilateral Foot Off")) continue;
+    char *e1, *e2;
+    *mean = strtod(cell(&t, i, (size_t)mc), &e1);
+    *sd = strtod(cell(&t, i, (size_t)sc), &e2);
+    found = !*e1 && !*e2 && isfinite(*mean) && isfinite(*sd);
+  }
+  text_free(&t);
+  return found;
+}
+
+/* what a per-stride figure shows: strides.csv's column, the figure's words */
+typedef struct strideQuantity {
+  const char* col, *name, *title, *ylabel, *what, *unit;
+} strideQuantity;
+
+static const strideQuantity stride_quantities[3] = {
+    {"stride_time_s", "stride time", "Stride time per stride", "stride time (s)",
+     "heel strike to the next heel strike of the same foot", "s"},
+    {"stride_length_m", "stride length", "Stride length per stride", "stride length (m)",
+     "the foot's forward travel from heel strike to the next heel strike", "m"},
+    {"stance_pct", "stance", "Stance per stride", "stance (% of the stride)",
+     "heel strike to toe-off, in % of the stride time", "%"},
+};
+
+/* the caption of a per-stride figure: what it shows, the strides per side,
+ * the summary's means, the normative band or why there is none */
+static void stride_caption(const report* r, const strideQuantity* q, const int count[2], int band, double nm, double nsd,
+                           char* out, size_t sz) {
+  static const char* const side[2] = {"left", "right"};
+  char means[256] = "", extra[512] = "", speed[320], path[96];
+  size_t k = 0;
+  for (int i = 0; i < 2 && k < sizeof means; i++) {
+    snprintf(path, sizeof path, "parameters.%s.%s", q->col, side[i]);
+    const cJSON* m = r->sum ? json_at(r->sum, path) : NULL;
+    const cJSON* mv = cJSON_GetObjectItemCaseSensitive(m, "mean");
+    const cJSON* nv = cJSON_GetObjectItemCaseSensitive(m, "n");
+    if (!cJSON_IsNumber(mv) || !cJSON_IsNumber(nv)) continue;
+    int w = snprintf(means + k, sizeof means - k, "%s %s %.4g %s (%d strides)", k ? "," : " Mean of the strides that are neither "
+                     "turns nor terminal (summary.json):", side[i], mv->valuedouble, q->unit, nv->valueint);
+    if (w > 0) k += (size_t)w;
+  }
+  if (k && k < sizeof means) snprintf(means + k, sizeof means - k, ".");
+  const cJSON* turns = r->sum ? json_at(r->sum, "turn_strides") : NULL;
+  const cJSON* note = r->sum ? json_at(r->sum, "stride_length_note") : NULL;
+  if (!strcmp(q->unit, "m") && cJSON_IsString(note)) snprintf(extra, sizeof extra, " Stride length from %s.", note->valuestring);
+  speed_note(r, 0, speed, sizeof speed);
+  char norm[768];
+  if (band)
+    snprintf(norm, sizeof norm, " Grey: normative stance, mean ± 1 SD, %.3g ± %.3g %% (%s ipsilateral foot off, %s; typically "
+             "developing children).", nm, nsd, gd_normative_source(r->norm), speed);
+  else snprintf(norm, sizeof norm, " No normative band: the normative data (%s) give none for %s.",
+                r->norm ? gd_normative_source(r->norm) : "none read", q->name);
+  snprintf(out, sz, "%s (%s, %s) of each stride against the time of its heel strike (s from the start of the recording): "
+           "left dashed, right solid, a point per stride (left %d, right %d strides: all of strides.csv%s).%s%s%s",
+           q->title, q->what, q->unit, count[0], count[1],
+           cJSON_IsNumber(turns) && turns->valueint > 0 ? ", turns included" : "", means, extra, norm);
+}
+
+/* strides.csv of a trial without gait-cycle curves (foot IMUs, gyroscopes):
+ * stride time, stride length and stance of each stride over the walk, per
+ * side, stance against the class's normative stance */
+static gdStatus stride_figures(report* r, const textTable* t) {
+  long sc = text_col(t, "side"), xc = text_col(t, "hs_s");
+  if (sc < 0 || xc < 0 || t->nrows < 2) return GD_OK;
+  size_t n = t->nrows - 1;
+  double* x = text_numbers(t, (size_t)xc);
+  double* xy = gdi_malloc(4 * n * sizeof *xy); /* x and y of the left strides, then of the right */
+  gdStatus st = x && xy ? GD_OK : GD_ERR_NOMEM;
+  for (int f = 0; f < 3 && st == GD_OK; f++) {
+    const strideQuantity* q = &stride_quantities[f];
+    long c = text_col(t, q->col);
+    double* y = c >= 0 ? text_numbers(t, (size_t)c) : NULL;
+    if (c >= 0 && !y) st = GD_ERR_NOMEM;
+    if (!y) continue;
+    int count[2] = {0, 0}, finite = 0;
+    gdPlotSeries s[4];
+    int ns = 0;
+    for (int k = 0; k < 2; k++) {
+      double *sx = xy + 2 * (size_t)k * n, *sy = sx + n;
+      for (size_t i = 0; i < n; i++)
+        if (!strcmp(cell(t, i + 1, (size_t)sc), k ? "right" : "left")) {
+          sx[count[k]] = x[i], sy[count[k]] = y[i];
+          finite += isfinite(x[i]) && isfinite(y[i]);
+          count[k]++;
+        }
+      if (!count[k]) continue;
+      s[ns++] = (gdPlotSeries){sx, sy, NULL, (size_t)count[k], k ? "right" : "left", k ? GD_LINE_SOLID : GD_LINE_DASHED, k};
+      s[ns++] = (gdPlotSeries){sx, sy, NULL, (size_t)count[k], NULL, GD_LINE_POINTS, k};
+    }
+    double nm = NAN, nsd = NAN, bx[2] = {INFINITY, -INFINITY}, lo[2], hi[2];
+    int band = !strcmp(q->unit, "%") && normative_stance(r, &nm, &nsd);
+    gdPlotExtra xt = {0};
+    char ref_label[160], caption[2048], fname[64];
+    if (band) {
+      for (size_t i = 0; i < n; i++) if (isfinite(x[i])) bx[0] = fmin(bx[0], x[i]), bx[1] = fmax(bx[1], x[i]);
+      lo[0] = lo[1] = nm - nsd, hi[0] = hi[1] = nm + nsd;
+      snprintf(ref_label, sizeof ref_label, "%s %s stance, mean ±1 SD", gd_normative_source(r->norm), r->cls);
+      xt = (gdPlotExtra){bx, lo, hi, 2, ref_label, NULL, NULL, NULL, NULL, 0};
+    }
+    if (finite) {
+      stride_caption(r, q, count, band, nm, nsd, caption, sizeof caption);
+      snprintf(fname, sizeof fname, "strides_%s", q->col);
+      gdPlot p = {q->title, "heel strike time (s)", q->ylabel, s, ns, NAN, NAN, NAN, NAN, NULL, 0, NULL, 900, 470};
+      st = add_figure(r, &p, band ? &xt : NULL, NULL, fname, caption);
+    }
+    gdi_free(y);
+  }
+  gdi_free(x);
+  gdi_free(xy);
+  return st;
+}
+
 /* actuator.csv: demand against walking speed */
 static gdStatus actuator_figures(report* r, const textTable* t) {
   long vc = text_col(t, "speed_m_s");
@@ -505,6 +650,22 @@ static gdStatus actuator_figures(report* r, const textTable* t) {
   return st;
 }
 
+/* a cell as the tables show it: a finite number to 4 significant digits
+ * (in buf), any other text as it is */
+static const char* cell_shown(const char* s, char buf[32]) {
+  char* end;
+  double x = strtod(s, &end);
+  if (end == s || *end != 0 || !isfinite(x)) return s;
+  snprintf(buf, 32, "%.4g", x);
+  return buf;
+}
+
+/* the rows a table shows: all, or the first max (max > 0) */
+static size_t rows_shown(const textTable* t, int max) {
+  size_t rows = t->nrows - 1;
+  return max > 0 && rows > (size_t)max ? (size_t)max : rows;
+}
+
 /* an HTML table of a text table (at most max rows) */
 static void html_table(FILE* f, const textTable* t, int max) {
   fputs("<div class=\"tw\"><table><thead><tr>", f);
@@ -514,23 +675,58 @@ static void html_table(FILE* f, const textTable* t, int max) {
     fputs("</th>", f);
   }
   fputs("</tr></thead><tbody>\n", f);
-  size_t rows = t->nrows - 1;
-  if (max > 0 && rows > (size_t)max) rows = (size_t)max;
+  size_t rows = rows_shown(t, max);
   for (size_t r = 1; r <= rows; r++) {
     fputs("<tr>", f);
     for (size_t c = 0; c < t->ncols; c++) {
-      const char* s = cell(t, r, c);
-      char* end;
-      double x = strtod(s, &end);
+      char num[32];
       fputs("<td>", f);
-      if (end != s && *end == 0 && isfinite(x)) fprintf(f, "%.4g", x);
-      else html_text(f, s);
+      html_text(f, cell_shown(cell(t, r, c), num));
       fputs("</td>", f);
     }
     fputs("</tr>\n", f);
   }
   fputs("</tbody></table></div>\n", f);
   if (rows < t->nrows - 1) fprintf(f, "<p class=\"note\">%zu of %zu rows shown; all rows are in the CSV file.</p>\n", rows, t->nrows - 1);
+}
+
+/* a column's header in the PDF: its words and unit ("stride time (s)" for
+ * stride_time_s), the event abbreviations spelled out */
+static void column_label(const char* name, char* out, size_t sz) {
+  static const char* const abbr[][2] = {{"hs", "heel strike"}, {"to", "toe-off"}, {"next_hs", "next heel strike"}};
+  size_t stem;
+  gdUnit u = gd_unit_from_name(name, &stem);
+  char words[96];
+  snprintf(words, sizeof words, "%.*s", (int)stem, name);
+  for (size_t i = 0; i < sizeof abbr / sizeof abbr[0]; i++)
+    if (!strcmp(words, abbr[i][0])) snprintf(words, sizeof words, "%s", abbr[i][1]);
+  for (char* q = words; *q; q++) if (*q == '_') *q = ' ';
+  if (unit_text(u)[0]) snprintf(out, sz, "%s (%s)", words, unit_text(u));
+  else snprintf(out, sz, "%s", words);
+}
+
+/* a results table in the PDF: heading, what its rows are (note), the table
+ * (the first max rows, as the HTML page), and how many rows the file has */
+static void pdf_table(report* r, const textTable* t, const char* heading, const char* file, const char* note) {
+  size_t nc = t->ncols, rows = rows_shown(t, r->opt->max_table_rows), ncell = rows * nc + 1;
+  char (*head)[128] = gdi_malloc(nc * sizeof *head);
+  char (*num)[32] = gdi_malloc(ncell * sizeof *num);
+  const char** hp = gdi_malloc(nc * sizeof *hp);
+  const char** cp = gdi_malloc(ncell * sizeof *cp);
+  if (head && num && hp && cp) {
+    for (size_t c = 0; c < nc; c++) column_label(cell(t, 0, c), head[c], sizeof head[c]), hp[c] = head[c];
+    for (size_t i = 0; i < rows * nc; i++) cp[i] = cell_shown(cell(t, 1 + i / nc, i % nc), num[i]);
+    char text[1024];
+    if (rows < t->nrows - 1) snprintf(text, sizeof text, "%s Rows 1 to %zu of %zu; all rows are in %s.", note, rows, t->nrows - 1, file);
+    else snprintf(text, sizeof text, "%s %zu row%s, all of %s.", note, rows, rows == 1 ? "" : "s", file);
+    gdi_pdf_heading(r->pdf, heading);
+    gdi_pdf_text(r->pdf, text, 1);
+    gdi_pdf_table(r->pdf, hp, nc, cp, rows);
+  } else gdi_pdf_fail(r->pdf, GD_ERR_NOMEM);
+  gdi_free(head);
+  gdi_free(num);
+  gdi_free(hp);
+  gdi_free(cp);
 }
 
 /* flatten a JSON object into key/value table rows */
@@ -581,14 +777,23 @@ static const char* const check_keys[][2] = {
 /* the figures a reader looks for first, when the summary has them */
 static const char* const result_keys[][2] = {
     {"input", "input"},
-    {"trial.walking_speed_m_s", "walking speed (m/s)"},
+    {"trial.walking_speed_m_s|normative.walking_speed_m_s", "walking speed (m/s)"},
     {"normative.walking_speed_method", "walking speed from"},
+    {"normative.dimensionless_speed", "dimensionless walking speed v/√(g·L), L hip to ankle"},
     {"trial.strides", "complete strides"},
     {"trial.stride_time_s", "stride time (s)"},
     {"trial.cadence_steps_min", "cadence (steps/min)"},
     {"trial.stride_length_m", "stride length (m)"},
     {"trial.stance_pct.left", "left stance (% of the stride)"},
     {"trial.stance_pct.right", "right stance (% of the stride)"},
+    {"parameters.stride_time_s.left.mean", "left stride time, mean of the straight strides (s)"},
+    {"parameters.stride_time_s.right.mean", "right stride time, mean of the straight strides (s)"},
+    {"parameters.cadence_steps_min.left.mean", "left cadence, mean of the straight strides (steps/min)"},
+    {"parameters.cadence_steps_min.right.mean", "right cadence, mean of the straight strides (steps/min)"},
+    {"parameters.stride_length_m.left.mean", "left stride length, mean of the straight strides (m)"},
+    {"parameters.stride_length_m.right.mean", "right stride length, mean of the straight strides (m)"},
+    {"parameters.stance_pct.left.mean", "left stance, mean of the straight strides (% of the stride)"},
+    {"parameters.stance_pct.right.mean", "right stance, mean of the straight strides (% of the stride)"},
     {"model.source", "segment parameters"},
     {"synthetic_truth.speed_m_s", "walking speed, truth (m/s)"},
     {"synthetic_truth.stride_length_m", "stride length, truth (m)"},
@@ -619,12 +824,25 @@ static const char* const result_keys[][2] = {
     {"validity", "validity"},
 };
 
-/* table rows of the keys (path, label) the summary has, into the HTML page
- * f and/or the PDF (both NULL: count only); the number of rows */
+/* the value at the first of the dotted paths "a.b|c.d" that the object has */
+static const cJSON* json_first(const cJSON* j, const char* paths) {
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", paths);
+  const cJSON* v = NULL;
+  for (char *p = buf, *bar; p && !v; p = bar ? bar + 1 : NULL) {
+    bar = strchr(p, '|');
+    if (bar) *bar = 0;
+    v = json_at(j, p);
+  }
+  return v;
+}
+
+/* table rows of the keys (path or paths "a|b", label) the summary has, into
+ * the HTML page f and/or the PDF (both NULL: count only); the number of rows */
 static int key_rows(FILE* f, gdiPdf* pdf, const cJSON* sum, const char* const (*keys)[2], size_t nkeys) {
   int n = 0;
   for (size_t k = 0; k < nkeys; k++) {
-    const cJSON* v = json_at(sum, keys[k][0]);
+    const cJSON* v = json_first(sum, keys[k][0]);
     if (!v || !(cJSON_IsNumber(v) || cJSON_IsString(v))) continue;
     char num[32];
     if (cJSON_IsNumber(v)) snprintf(num, sizeof num, "%.4g", v->valuedouble);
@@ -710,15 +928,16 @@ static gdStatus pdf_begin(report* r, const char* path) {
   const char* title = r->opt->title ? r->opt->title : "gaitdyn report";
   GD_TRY(gdi_pdf_open(&r->pdf, path, title, r->err, r->err_sz));
   const cJSON* in = r->sum ? json_at(r->sum, "input") : NULL;
-  char line[2048], ref[512];
+  char line[2048], ref[1024], speed[320];
+  speed_note(r, 1, speed, sizeof speed);
   if (r->norm)
-    snprintf(ref, sizeof ref, "%s, speed class %s (mean ± 1 SD of typically developing children: the grey bands)",
-             gd_normative_source(r->norm), r->cls ? r->cls : "?");
+    snprintf(ref, sizeof ref, "%s, %s (mean ± 1 SD of typically developing children: the grey bands)",
+             gd_normative_source(r->norm), speed);
   else snprintf(ref, sizeof ref, "none (no normative file could be read)");
   snprintf(line, sizeof line, "Trial: %s\nNormative reference: %s", cJSON_IsString(in) ? in->valuestring : "not named in the summary", ref);
   gdi_pdf_text(r->pdf, line, 0);
-  gdi_pdf_text(r->pdf, "Made by gaitdyn from the results directory; the tables of strides, events and actuator demand "
-                       "are in its CSV files (units in the column names, SI unless stated).", 1);
+  gdi_pdf_text(r->pdf, "Made by gaitdyn from the results directory; the tables of strides, actuator demand and events "
+                       "at the end are its CSV files (units in the column names, SI unless stated).", 1);
   if (r->sum) {
     gdi_pdf_heading(r->pdf, "Key results");
     key_rows(NULL, r->pdf, r->sum, result_keys, sizeof result_keys / sizeof result_keys[0]);
@@ -726,9 +945,30 @@ static gdStatus pdf_begin(report* r, const char* path) {
   return GD_OK;
 }
 
-/* the PDF's end: the clean strides, the built-in trial's self-checks; then the file
- * is committed (st GD_OK) or removed */
-static gdStatus pdf_end(report* r, gdStatus st) {
+/* the results tables of the PDF, in the HTML page's order (NULL: absent) */
+static void pdf_tables(report* r, const textTable* str, const textTable* act, const textTable* ev) {
+  if (str) {
+    char note[512];
+    snprintf(note, sizeof note, "One row per stride: heel strike, toe-off and the next heel strike of the same foot in s from "
+                                "the start of the recording; stance and swing in s and in %% of the stride; nan: not measured "
+                                "by this input%s.", text_col(str, "terminal") >= 0 ? "; terminal 1: a stride into or out of "
+                                "standing, left out of the means" : "");
+    pdf_table(r, str, "Strides", "strides.csv", note);
+  }
+  if (act)
+    pdf_table(r, act, "Actuator demand", "actuator.csv",
+              "What a knee (and hip) actuator must supply per stride, one row per walking speed or per leg: peak and RMS "
+              "torque, peak positive and negative power, positive and negative work, and the motor check when a motor "
+              "was given.");
+  if (ev)
+    pdf_table(r, ev, "Events", "events.csv",
+              "The detected gait events: HS heel strike, TO toe-off, MS mid-swing, per side, in s from the start of the "
+              "recording.");
+}
+
+/* the PDF's end: the clean strides, the built-in trial's self-checks, the
+ * results tables; then the file is committed (st GD_OK) or removed */
+static gdStatus pdf_end(report* r, gdStatus st, const textTable* str, const textTable* act, const textTable* ev) {
   static const size_t nchk = sizeof check_keys / sizeof check_keys[0];
   if (st == GD_OK && r->sum) force_rows(NULL, r->pdf, r->sum);
   if (st == GD_OK && r->sum && key_rows(NULL, NULL, r->sum, check_keys, nchk)) {
@@ -736,6 +976,7 @@ static gdStatus pdf_end(report* r, gdStatus st) {
     gdi_pdf_text(r->pdf, "The synthetic walker's simulated gyroscopes analysed against its exact truth.", 1);
     key_rows(NULL, r->pdf, r->sum, check_keys, nchk);
   }
+  if (st == GD_OK) pdf_tables(r, str, act, ev);
   st = gdi_pdf_close(r->pdf, st, r->err, r->err_sz);
   r->pdf = NULL;
   return st;
@@ -804,9 +1045,11 @@ static gdStatus report_write(const char* dir, const char* out, const gdReportOpt
   if (st == GD_OK && pdf) st = pdf_begin(r, out);
   if (st == GD_OK) st = map_figure(r);
   if (st == GD_OK && have_cyc > 0) st = cycle_figures(r, &cyc);
+  if (st == GD_OK && have_cyc <= 0 && have_str > 0) st = stride_figures(r, &str);
   if (st == GD_OK && have_ev > 0) st = event_figure(r, &ev);
   if (st == GD_OK && have_act > 0) st = actuator_figures(r, &act);
-  if (r->pdf) st = pdf_end(r, st);
+  if (r->pdf)
+    st = pdf_end(r, st, have_str > 0 ? &str : NULL, have_act > 0 ? &act : NULL, have_ev > 0 ? &ev : NULL);
 
   /* the page */
   gdAtomicFile* af = NULL;

@@ -8,6 +8,7 @@
  * of each, streaming into an atomic file (gaitdyn/io/atomic.h). */
 #include <cairo-pdf.h>
 #include <pango/pangocairo.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -64,8 +65,9 @@ static void new_page(gdiPdf* d) {
   d->nrows = 0;
 }
 
-/* text laid out in width pt with the font (pango description, e.g. "DejaVu
- * Sans Bold 12"; sizes in points: 72 units per inch, as the page's) */
+/* text laid out in width pt (0: one line, unwrapped) with the font (pango
+ * description, e.g. "DejaVu Sans Bold 12"; sizes in points: 72 units per
+ * inch, as the page's) */
 static PangoLayout* text_layout(cairo_t* cr, const char* text, const char* font, double width) {
   PangoLayout* l = pango_cairo_create_layout(cr);
   pango_cairo_context_set_resolution(pango_layout_get_context(l), 72);
@@ -73,7 +75,7 @@ static PangoLayout* text_layout(cairo_t* cr, const char* text, const char* font,
   PangoFontDescription* fd = pango_font_description_from_string(font);
   pango_layout_set_font_description(l, fd);
   pango_font_description_free(fd);
-  pango_layout_set_width(l, (int)(width * PANGO_SCALE));
+  pango_layout_set_width(l, width > 0 ? (int)(width * PANGO_SCALE) : -1);
   pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
   pango_layout_set_text(l, text, -1);
   return l;
@@ -83,6 +85,12 @@ static double layout_height(PangoLayout* l) {
   int w, h;
   pango_layout_get_size(l, &w, &h);
   return (double)h / PANGO_SCALE;
+}
+
+static double layout_width(PangoLayout* l) {
+  int w, h;
+  pango_layout_get_size(l, &w, &h);
+  return (double)w / PANGO_SCALE;
 }
 
 /* make room for h pt (plus keep pt that must follow on the same page):
@@ -134,12 +142,12 @@ gdStatus gdi_pdf_open(gdiPdf** out, const char* path, const char* title, char* e
   return GD_OK;
 }
 
-void gdi_pdf_heading(gdiPdf* d, const char* text) {
+/* a heading with keep pt of what follows on its page */
+static void heading_keep(gdiPdf* d, const char* text, double keep) {
   end_table(d);
   PangoLayout* l = text_layout(d->cr, text, "DejaVu Sans Bold 14", COL_W);
   double h = layout_height(l);
-  /* never alone at the foot of a page: keep 80 pt of what follows with it */
-  room(d, 10 + h + 5, 80);
+  room(d, 10 + h + 5, keep);
   if (d->y > MARGIN_TOP) d->y += 10;
   show(d, l, MARGIN_X, d->y, 0.07);
   d->y += h + 2;
@@ -147,6 +155,9 @@ void gdi_pdf_heading(gdiPdf* d, const char* text) {
   d->y += 5;
   g_object_unref(l);
 }
+
+/* never alone at the foot of a page: 80 pt of what follows kept with it */
+void gdi_pdf_heading(gdiPdf* d, const char* text) { heading_keep(d, text, 80); }
 
 void gdi_pdf_text(gdiPdf* d, const char* text, int small) {
   end_table(d);
@@ -179,8 +190,172 @@ void gdi_pdf_row(gdiPdf* d, const char* key, const char* value) {
   g_object_unref(v);
 }
 
-gdStatus gdi_pdf_figure(gdiPdf* d, const gdPlot* p, const gdPlotExtra* xt, const gdPlotBars* b, const char* caption,
-                        char* err, size_t err_sz) {
+/* ------------------------------------------------------------- tables */
+
+#define TABLE_FONT "DejaVu Sans 7.5"
+#define TABLE_HEAD_FONT "DejaVu Sans Bold 7.5"
+#define CELL_PAD 3.0  /* pt around a cell's text */
+#define STRIPE_GAP 14.0 /* pt between the side-by-side stripes of a narrow table */
+
+/* the width of text on one line in font, pt */
+static double text_width(cairo_t* cr, const char* text, const char* font) {
+  PangoLayout* l = text_layout(cr, text, font, 0);
+  double w = layout_width(l);
+  g_object_unref(l);
+  return w;
+}
+
+/* the widest word of text (its words split at spaces) in font, pt */
+static double widest_word(cairo_t* cr, const char* text, const char* font) {
+  char word[256];
+  double w = 0;
+  for (const char* s = text; *s;) {
+    size_t n = strcspn(s, " ");
+    if (n >= sizeof word) n = sizeof word - 1;
+    memcpy(word, s, n);
+    word[n] = 0;
+    double x = text_width(cr, word, font);
+    if (x > w) w = x;
+    s += n;
+    s += strspn(s, " ");
+  }
+  return w;
+}
+
+/* one block of columns col[0..n) of a table (what fits across the page) */
+typedef struct tableBlock {
+  const char* const* head;
+  const char* const* cell; /* row-major, ncols per row */
+  size_t ncols, nrows;
+  const size_t* col;       /* the block's columns */
+  const double* w;         /* their widths, pt (text + padding) */
+  size_t n;
+} tableBlock;
+
+/* the height of row r of block b (r SIZE_MAX: the header), pt */
+static double block_row_height(gdiPdf* d, const tableBlock* b, size_t r) {
+  double h = 0;
+  for (size_t k = 0; k < b->n; k++) {
+    const char* s = r == SIZE_MAX ? b->head[b->col[k]] : b->cell[r * b->ncols + b->col[k]];
+    PangoLayout* l = text_layout(d->cr, s, r == SIZE_MAX ? TABLE_HEAD_FONT : TABLE_FONT, b->w[k] - 2 * CELL_PAD);
+    double x = layout_height(l);
+    g_object_unref(l);
+    if (x > h) h = x;
+  }
+  return h + 2 * CELL_PAD;
+}
+
+/* row r of block b (SIZE_MAX: the header) at (x, y), h pt high; band: shaded */
+static void block_row(gdiPdf* d, const tableBlock* b, size_t r, double x, double y, double h, int band) {
+  double tw = 0;
+  for (size_t k = 0; k < b->n; k++) tw += b->w[k];
+  if (r == SIZE_MAX || band) {
+    double g = r == SIZE_MAX ? 0.90 : 0.96;
+    cairo_set_source_rgb(d->cr, g, g, g);
+    cairo_rectangle(d->cr, x, y, tw, h);
+    cairo_fill(d->cr);
+  }
+  double cx = x;
+  for (size_t k = 0; k < b->n; k++) {
+    const char* s = r == SIZE_MAX ? b->head[b->col[k]] : b->cell[r * b->ncols + b->col[k]];
+    PangoLayout* l = text_layout(d->cr, s, r == SIZE_MAX ? TABLE_HEAD_FONT : TABLE_FONT, b->w[k] - 2 * CELL_PAD);
+    pango_layout_set_alignment(l, PANGO_ALIGN_RIGHT); /* as the HTML page's cells */
+    show(d, l, cx + CELL_PAD, y + CELL_PAD, 0.07);
+    g_object_unref(l);
+    cx += b->w[k];
+  }
+  cairo_set_source_rgb(d->cr, 0.75, 0.75, 0.75);
+  cairo_set_line_width(d->cr, 0.5);
+  cairo_move_to(d->cr, x, y + h);
+  cairo_line_to(d->cr, x + tw, y + h);
+  cairo_stroke(d->cr);
+}
+
+/* the rows of block b down the page, in stripes side by side when the block
+ * is narrow; the header opens every stripe, so every page has it */
+static void block_draw(gdiPdf* d, const tableBlock* b, int stripes) {
+  double tw = 0, bottom = PAGE_H - MARGIN_BOTTOM;
+  for (size_t k = 0; k < b->n; k++) tw += b->w[k];
+  double hh = block_row_height(d, b, SIZE_MAX);
+  double* rh = gdi_malloc((b->nrows ? b->nrows : 1) * sizeof *rh);
+  if (!rh) { d->st = GD_ERR_NOMEM; return; }
+  for (size_t r = 0; r < b->nrows; r++) rh[r] = block_row_height(d, b, r);
+  size_t r = 0;
+  do {
+    /* the header and the next three rows (or the rest) together */
+    double keep = 0;
+    for (size_t i = r; i < b->nrows && i < r + 3; i++) keep += rh[i];
+    room(d, hh + keep, 0);
+    double y_end = d->y;
+    for (int s = 0; s < stripes && (s == 0 || r < b->nrows); s++) {
+      double x = MARGIN_X + s * (tw + STRIPE_GAP), y = d->y;
+      block_row(d, b, SIZE_MAX, x, y, hh, 0);
+      y += hh;
+      for (size_t i = 0; r < b->nrows && (i == 0 || y + rh[r] <= bottom); i++, r++) {
+        block_row(d, b, r, x, y, rh[r], i % 2);
+        y += rh[r];
+      }
+      if (y > y_end) y_end = y;
+    }
+    d->y = y_end;
+    if (r < b->nrows) new_page(d);
+  } while (r < b->nrows && d->st == GD_OK);
+  d->y += 8;
+  gdi_free(rh);
+}
+
+void gdi_pdf_table(gdiPdf* d, const char* const* head, size_t ncols, const char* const* cell, size_t nrows) {
+  end_table(d);
+  if (!ncols) return;
+  double* w = gdi_malloc(2 * ncols * sizeof *w); /* the columns' widths, then a block's */
+  size_t* col = gdi_malloc(ncols * sizeof *col);
+  if (!w || !col) {
+    gdi_free(w);
+    gdi_free(col);
+    d->st = GD_ERR_NOMEM;
+    return;
+  }
+  double* bwid = w + ncols;
+  /* each column as wide as its widest cell and its header's widest word
+   * (headers wrap between words); then the room left shared among the
+   * headers that wrap, in proportion to what they lack of their whole width */
+  double total = 0;
+  for (size_t c = 0; c < ncols; c++) {
+    w[c] = widest_word(d->cr, head[c], TABLE_HEAD_FONT);
+    for (size_t r = 0; r < nrows; r++) {
+      double x = text_width(d->cr, cell[r * ncols + c], TABLE_FONT);
+      if (x > w[c]) w[c] = x;
+    }
+    w[c] += 2 * CELL_PAD + 1;
+    if (w[c] > 0.5 * COL_W) w[c] = 0.5 * COL_W; /* a long text wraps */
+    total += w[c];
+  }
+  double need = 0;
+  for (size_t c = 0; c < ncols; c++) {
+    bwid[c] = text_width(d->cr, head[c], TABLE_HEAD_FONT) + 2 * CELL_PAD + 1 - w[c]; /* to its full width */
+    if (bwid[c] > 0) need += bwid[c];
+  }
+  for (size_t c = 0; c < ncols && total < COL_W && need > 0; c++)
+    if (bwid[c] > 0) w[c] += bwid[c] * (need <= COL_W - total ? 1.0 : (COL_W - total) / need);
+  /* blocks of the columns that fit across the page, each after column 0 (the
+   * row's key: side, label, time) when it does not start with it */
+  size_t c = 0;
+  while (c < ncols && d->st == GD_OK) {
+    size_t n = 0;
+    double bw = 0;
+    if (c > 0) col[n++] = 0, bw = w[0];
+    while (c < ncols && (n == 0 || (n == 1 && c > 0) || bw + w[c] <= COL_W)) bw += w[c], col[n++] = c++;
+    for (size_t k = 0; k < n; k++) bwid[k] = w[col[k]];
+    tableBlock b = {head, cell, ncols, nrows, col, bwid, n};
+    int stripes = n == ncols ? (int)((COL_W + STRIPE_GAP) / (bw + STRIPE_GAP)) : 1;
+    block_draw(d, &b, stripes < 1 ? 1 : stripes > 3 ? 3 : stripes);
+  }
+  gdi_free(w);
+  gdi_free(col);
+}
+
+gdStatus gdi_pdf_figure(gdiPdf* d, const char* heading, const gdPlot* p, const gdPlotExtra* xt, const gdPlotBars* b,
+                        const char* caption, char* err, size_t err_sz) {
   end_table(d);
   int w, h;
   if (p) gdi_plot_size(p, &w, &h);
@@ -193,8 +368,10 @@ gdStatus gdi_pdf_figure(gdiPdf* d, const gdPlot* p, const gdPlotExtra* xt, const
   PangoLayout* l = text_layout(d->cr, text, "DejaVu Sans 9", COL_W);
   gdi_free(text);
   double ch = layout_height(l);
-  /* the figure and its caption on one page */
-  room(d, fh + 3 + ch + 12, 0);
+  /* the figure and its caption on one page, with the heading over them (the
+   * gap after the caption may fall in the page's foot margin) */
+  if (heading) heading_keep(d, heading, fh + 3 + ch);
+  room(d, fh + 3 + ch, 0);
   cairo_save(d->cr);
   cairo_translate(d->cr, MARGIN_X + 0.5 * (COL_W - fw), d->y);
   cairo_scale(d->cr, scale, scale);
@@ -207,6 +384,10 @@ gdStatus gdi_pdf_figure(gdiPdf* d, const gdPlot* p, const gdPlotExtra* xt, const
   d->nfig++;
   if (st != GD_OK && d->st == GD_OK) d->st = st;
   return st;
+}
+
+void gdi_pdf_fail(gdiPdf* d, gdStatus st) {
+  if (d->st == GD_OK) d->st = st;
 }
 
 /* cairo's PDF output into the atomic file's stream */
