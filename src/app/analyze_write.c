@@ -269,16 +269,17 @@ gdStatus gdi_results_strides(const char* dir, const gdiLegRes* L, const gdStride
   GD_TRY(gd_atomic_open(&af, path, err, err_sz));
   FILE* f = gd_atomic_stream(af);
   fputs("side,hs_s,to_s,next_hs_s,stride_time_s,stance_s,swing_s,stance_pct,swing_pct,stride_length_m,velocity_m_s,"
-        "stride_length_method,terminal\n", f);
+        "stride_length_method,terminal,turn\n", f);
   count[0] = count[1] = 0;
   if (st && nst) {
     for (size_t k = 0; k < nst; k++) {
       const gdStride* s = &st[k];
       double T = s->next_hs_time - s->hs_time, stance = s->to_time - s->hs_time;
-      fprintf(f, "%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%.4f,%.4f,%s,%d\n", gdi_side_name[s->side], s->hs_time,
+      fprintf(f, "%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%.4f,%.4f,%s,%d,%d\n", gdi_side_name[s->side], s->hs_time,
               s->to_time, s->next_hs_time, T, stance, T - stance, 100 * stance / T, 100 * (T - stance) / T,
               sp ? sp[k].stride_length : NAN, sp ? sp[k].velocity : NAN,
-              sp ? gd_spatial_method_str(sp[k].method) : "none", (s->flags & GD_STRIDE_TERMINAL) ? 1 : 0);
+              sp ? gd_spatial_method_str(sp[k].method) : "none", (s->flags & GD_STRIDE_TERMINAL) ? 1 : 0,
+              (s->flags & GD_STRIDE_TURN) ? 1 : 0);
       count[s->side]++;
     }
   } else {
@@ -289,7 +290,7 @@ gdStatus gdi_results_strides(const char* dir, const gdiLegRes* L, const gdStride
         double h0 = l->hs[k], h1 = l->hs[k + 1], to;
         if (!leg_stride(l, k, &to)) continue;
         double T = h1 - h0;
-        fprintf(f, "%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,nan,nan,none,0\n", gdi_side_name[side], h0, to, h1, T,
+        fprintf(f, "%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,nan,nan,none,0,0\n", gdi_side_name[side], h0, to, h1, T,
                 to - h0, h1 - to, 100 * (to - h0) / T, 100 * (h1 - to) / T);
         count[side]++;
       }

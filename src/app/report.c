@@ -515,8 +515,8 @@ static const strideQuantity stride_quantities[3] = {
 
 /* the caption of a per-stride figure: what it shows, the strides per side,
  * the summary's means, the normative band or why there is none */
-static void stride_caption(const report* r, const strideQuantity* q, const int count[2], int band, double nm, double nsd,
-                           char* out, size_t sz) {
+static void stride_caption(const report* r, const strideQuantity* q, const int count[2], int nturn, int band, double nm,
+                           double nsd, char* out, size_t sz) {
   static const char* const side[2] = {"left", "right"};
   char means[256] = "", extra[512] = "", speed[320], path[96];
   size_t k = 0;
@@ -531,7 +531,6 @@ static void stride_caption(const report* r, const strideQuantity* q, const int c
     if (w > 0) k += (size_t)w;
   }
   if (k && k < sizeof means) snprintf(means + k, sizeof means - k, ".");
-  const cJSON* turns = r->sum ? json_at(r->sum, "turn_strides") : NULL;
   const cJSON* note = r->sum ? json_at(r->sum, "stride_length_note") : NULL;
   if (!strcmp(q->unit, "m") && cJSON_IsString(note)) snprintf(extra, sizeof extra, " Stride length from %s.", note->valuestring);
   speed_note(r, 0, speed, sizeof speed);
@@ -541,17 +540,19 @@ static void stride_caption(const report* r, const strideQuantity* q, const int c
              "developing children).", nm, nsd, gd_normative_source(r->norm), speed);
   else snprintf(norm, sizeof norm, " No normative band: the normative data (%s) give none for %s.",
                 r->norm ? gd_normative_source(r->norm) : "none read", q->name);
+  char turns[96] = "";
+  if (nturn) snprintf(turns, sizeof turns, "; %d turn stride%s of strides.csv left out", nturn, nturn > 1 ? "s" : "");
   snprintf(out, sz, "%s (%s, %s) of each stride against the time of its heel strike (s from the start of the recording): "
-           "left dashed, right solid, a point per stride (left %d, right %d strides: all of strides.csv%s).%s%s%s",
-           q->title, q->what, q->unit, count[0], count[1],
-           cJSON_IsNumber(turns) && turns->valueint > 0 ? ", turns included" : "", means, extra, norm);
+           "left dashed, right solid, a point per stride (left %d, right %d strides%s).%s%s%s",
+           q->title, q->what, q->unit, count[0], count[1], turns, means, extra, norm);
 }
 
 /* strides.csv of a trial without gait-cycle curves (foot IMUs, gyroscopes):
- * stride time, stride length and stance of each stride over the walk, per
- * side, stance against the class's normative stance */
+ * stride time, stride length and stance of each straight stride over the
+ * walk (turn strides, strides.csv's turn 1, left out), per side, stance
+ * against the class's normative stance */
 static gdStatus stride_figures(report* r, const textTable* t) {
-  long sc = text_col(t, "side"), xc = text_col(t, "hs_s");
+  long sc = text_col(t, "side"), xc = text_col(t, "hs_s"), tc = text_col(t, "turn");
   if (sc < 0 || xc < 0 || t->nrows < 2) return GD_OK;
   size_t n = t->nrows - 1;
   double* x = text_numbers(t, (size_t)xc);
@@ -563,13 +564,17 @@ static gdStatus stride_figures(report* r, const textTable* t) {
     double* y = c >= 0 ? text_numbers(t, (size_t)c) : NULL;
     if (c >= 0 && !y) st = GD_ERR_NOMEM;
     if (!y) continue;
-    int count[2] = {0, 0}, finite = 0;
+    int count[2] = {0, 0}, finite = 0, nturn = 0;
     gdPlotSeries s[4];
     int ns = 0;
     for (int k = 0; k < 2; k++) {
       double *sx = xy + 2 * (size_t)k * n, *sy = sx + n;
       for (size_t i = 0; i < n; i++)
         if (!strcmp(cell(t, i + 1, (size_t)sc), k ? "right" : "left")) {
+          if (tc >= 0 && !strcmp(cell(t, i + 1, (size_t)tc), "1")) {
+            nturn++;
+            continue;
+          }
           sx[count[k]] = x[i], sy[count[k]] = y[i];
           finite += isfinite(x[i]) && isfinite(y[i]);
           count[k]++;
@@ -589,7 +594,7 @@ static gdStatus stride_figures(report* r, const textTable* t) {
       xt = (gdPlotExtra){bx, lo, hi, 2, ref_label, NULL, NULL, NULL, NULL, 0};
     }
     if (finite) {
-      stride_caption(r, q, count, band, nm, nsd, caption, sizeof caption);
+      stride_caption(r, q, count, nturn, band, nm, nsd, caption, sizeof caption);
       snprintf(fname, sizeof fname, "strides_%s", q->col);
       gdPlot p = {q->title, "heel strike time (s)", q->ylabel, s, ns, NAN, NAN, NAN, NAN, NULL, 0, NULL, 900, 470};
       st = add_figure(r, &p, band ? &xt : NULL, NULL, fname, caption);
