@@ -42,8 +42,10 @@ GD_API gdStatus gd_report_html(const char* dir, const char* html_path, const gdR
 
 /* As gd_report_html(), but the extension of out_path chooses the format: a
  * path ending in ".pdf" gets an A4 PDF (title, trial, normative reference,
- * key results, the figures as vector graphics with their captions, page
- * numbers), any other the HTML page. Written atomically: on error nothing
+ * key results, the figures as vector graphics with their captions, the
+ * strides, actuator-demand and events tables (up to max_table_rows rows
+ * each, headers repeated on every page), page numbers), any other the HTML
+ * page. Written atomically: on error nothing
  * is left at out_path. */
 GD_API gdStatus gd_report(const char* dir, const char* out_path, const gdReportOptions* opt, int* nfigures,
                           char* err, size_t err_sz);
