@@ -9,11 +9,19 @@
  * the same file (the baseline: one pass over the bytes), gd_gait_read_csv
  * with the table reader (gd_csv_read, the reader before the one-pass one) and
  * with the one-pass reader (src/gyro/gait_csv_fast.c); 3 rounds, wall and
- * CPU time (user + system, from wait4), MB/s and the ratio to `wc -l` of the
- * same round (the machine may be shared: CPU time and ratios are steadier). The two readers'
- * recordings are hashed bit for bit (every sample, n, rate, t0); then one
- * child reads with the one-pass reader and runs gd_gait_analyze (events,
- * strides, peak RSS of reading plus analysis). Figures: docs/benchmarks.md §10. */
+ * CPU time (the child's user + system, from getrusage, up to the end of the
+ * reading: the hashing after it is not counted), MB/s and the ratio to `wc -l`
+ * of the same round (the machine may be shared: CPU time and ratios are
+ * steadier). The two readers' recordings are hashed bit for bit (every
+ * sample, n, rate, t0). Then the analysis, 3 rounds: the one-pass reader and
+ * gd_gait_analyze (the recording in memory), and the file-source analysis
+ * (gd_gait_read_analyze_csv's stream, src/gyro/gait_stream.c: three readings
+ * of the file, only the sagittal rates kept); each with its reading, its
+ * analysis, and the whole (wall, CPU), peak RSS, and the hash of its result
+ * (events, strides, temporal parameters, net rotations, sagittal rates,
+ * sensors) — the two must be equal; the file source's reading is its whole
+ * less the analysis time of today's path. GD_BENCH_ANALYSIS_ONLY=1: only the
+ * analysis rounds. Figures: docs/benchmarks.md §10. */
 #define _GNU_SOURCE /* wait4 */
 #include <fcntl.h>
 #include <math.h>
@@ -121,17 +129,55 @@ static uint64_t hash_recording(const gdGaitRecording* r) {
   return h;
 }
 
+/* every field of a result that the CLI writes or derives from, bit for bit */
+static uint64_t hash_result(const gdGaitResult* r) {
+  uint64_t h = 1469598103934665603ULL;
+  h = fnv(h, &r->nev, sizeof r->nev);
+  h = fnv(h, &r->nst, sizeof r->nst);
+  for (size_t i = 0; i < r->nev; i++) {
+    const gdEvent* e = &r->ev[i];
+    h = fnv(h, &e->time, sizeof e->time), h = fnv(h, &e->index, sizeof e->index);
+    h = fnv(h, &e->type, sizeof e->type), h = fnv(h, &e->side, sizeof e->side);
+  }
+  for (size_t i = 0; i < r->nst; i++) {
+    const gdStride* x = &r->st[i];
+    const gdTemporal* p = &r->tp[i];
+    long ix[4] = {x->hs, x->to, x->ms, x->next_hs};
+    double v[13] = {x->hs_time, x->to_time, x->ms_time, x->next_hs_time, r->net_rot[i], p->stride_time, p->stance,
+                    p->swing, p->stance_pct, p->cadence, p->step_time, p->double_support, p->double_support_pct};
+    int f[3] = {x->side, x->bout, (int)x->flags};
+    h = fnv(h, ix, sizeof ix), h = fnv(h, v, sizeof v), h = fnv(h, f, sizeof f);
+  }
+  for (int s = 0; s < 2; s++)
+    for (int g = 0; g < GD_NSEG; g++) {
+      const gdGaitSensor* G = &r->sensor[s][g];
+      h = fnv(h, G->axis.axis, sizeof G->axis.axis), h = fnv(h, G->bias, sizeof G->bias);
+      h = fnv(h, &G->n_still, sizeof G->n_still), h = fnv(h, &G->sign_score, sizeof G->sign_score);
+      if (r->w[s][g]) h = fnv(h, r->w[s][g], r->n * sizeof(double));
+    }
+  size_t c[3] = {(size_t)r->nbout, r->n_turn, r->n_terminal};
+  return fnv(h, c, sizeof c);
+}
+
+static double cpu_s(void) {
+  struct rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec +
+         1e-6 * (double)u.ru_stime.tv_usec;
+}
+
 /* what a child reports */
 typedef struct job {
-  double wall;      /* s */
-  double cpu;       /* s, user + system of the child */
+  double wall;      /* s, the whole (reading, and analysis if any) */
+  double cpu;       /* s, user + system of the child, the same span */
+  double wall_read, cpu_read; /* s, the reading alone (today's path: before gd_gait_analyze) */
   long rss_kb;      /* peak RSS of the child */
   int status;       /* gdStatus or exit status */
   uint64_t hash;    /* recording */
   size_t nev, nst;  /* analysis */
 } job;
 
-enum { RUN_WC, RUN_TABLE, RUN_FAST, RUN_ANALYZE };
+enum { RUN_WC, RUN_TABLE, RUN_FAST, RUN_ANALYZE, RUN_STREAM };
 
 /* in the child: the work, its result through the pipe */
 static void child(int what, const char* path, int fd) {
@@ -143,16 +189,24 @@ static void child(int what, const char* path, int fd) {
     _exit(127);
   }
   gdGaitRecording rec;
+  gdGaitResult r;
   char err[512] = "";
-  double t0 = wall_s();
-  j.status = gdi_gait_read_csv_mode(&rec, path, NULL, NULL, what == RUN_TABLE ? GDI_GAIT_READ_TABLE : GDI_GAIT_READ_FAST,
-                                    err, sizeof err);
-  j.wall = wall_s() - t0;
-  if (j.status != GD_OK) fprintf(stderr, "bench_gyro_read: %s\n", err);
-  else j.hash = hash_recording(&rec);
-  if (j.status == GD_OK && what == RUN_ANALYZE) {
-    gdGaitResult r;
-    j.status = gd_gait_analyze(&r, &rec.in, NULL);
+  double t0 = wall_s(), c0 = cpu_s();
+  if (what == RUN_STREAM) {
+    int an = 0;
+    j.status = gdi_gait_read_analyze_mode(&r, &rec, path, NULL, NULL, NULL, GDI_GAIT_ANALYZE_STREAM, &an, err,
+                                          sizeof err);
+  } else {
+    j.status = gdi_gait_read_csv_mode(&rec, path, NULL, NULL,
+                                      what == RUN_TABLE ? GDI_GAIT_READ_TABLE : GDI_GAIT_READ_FAST, err, sizeof err);
+  }
+  j.wall_read = wall_s() - t0, j.cpu_read = cpu_s() - c0;
+  if (j.status == GD_OK && what == RUN_ANALYZE) j.status = gd_gait_analyze(&r, &rec.in, NULL);
+  j.wall = wall_s() - t0, j.cpu = cpu_s() - c0;
+  if (j.status != GD_OK) fprintf(stderr, "bench_gyro_read: %s (%s)\n", err, gd_status_str(j.status));
+  else if (what == RUN_TABLE || what == RUN_FAST) j.hash = hash_recording(&rec);
+  else {
+    j.hash = hash_result(&r);
     j.nev = r.nev, j.nst = r.nst;
     gd_gait_free(&r);
   }
@@ -179,8 +233,9 @@ static job run(int what, const char* path) {
   wait4(pid, &ws, 0, &u);
   if (what == RUN_WC) j.wall = wall_s() - t0, j.status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
   j.rss_kb = u.ru_maxrss;
-  j.cpu = (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec +
-          1e-6 * (double)u.ru_stime.tv_usec;
+  if (what == RUN_WC)
+    j.cpu = (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec +
+            1e-6 * (double)u.ru_stime.tv_usec;
   return j;
 }
 
@@ -213,7 +268,8 @@ int main(void) {
   static const char* const name[3] = {"wc -l (baseline)", "table reader (gd_csv_read)", "one-pass reader"};
   int bad = 0;
   uint64_t hash[3] = {0, 0, 0};
-  for (int round = 0; round < 3; round++) {
+  int readers = !getenv("GD_BENCH_ANALYSIS_ONLY"); /* =1: only the analysis rounds */
+  for (int round = 0; round < 3 && readers; round++) {
     job j[3];
     for (int w = 0; w < 3; w++) j[w] = run(w, path);
     printf("round %d:\n", round + 1);
@@ -230,9 +286,26 @@ int main(void) {
            (double)j[1].rss_kb / (double)j[2].rss_kb, hash[1] == hash[2] ? "bit-identical" : "DIFFER");
     bad |= hash[1] != hash[2];
   }
-  job a = run(RUN_ANALYZE, path);
-  printf("one-pass reader + gd_gait_analyze: %zu events, %zu strides, peak RSS %ld MB (status %d)\n", a.nev, a.nst,
-         a.rss_kb / 1024, a.status);
+  /* the analysis: today's path (the recording in memory) and the file source */
+  static const char* const aname[2] = {"one-pass reader + analyze", "file-source analysis"};
+  uint64_t ah[2] = {0, 0};
+  for (int round = 0; round < 3; round++) {
+    job wc = run(RUN_WC, path), a[2] = {run(RUN_ANALYZE, path), run(RUN_STREAM, path)};
+    printf("analysis round %d (wc -l wall %.2f s, CPU %.2f s):\n", round + 1, wc.wall, wc.cpu);
+    for (int w = 0; w < 2; w++) {
+      double rw = w ? a[w].wall - (a[0].wall - a[0].wall_read) : a[w].wall_read; /* reading: less today's analysis */
+      double rc = w ? a[w].cpu - (a[0].cpu - a[0].cpu_read) : a[w].cpu_read;
+      printf("  %-27s whole: wall %6.2f s, CPU %6.2f s | reading: wall %6.2f s %5.0f MB/s %5.2fx wc, CPU %6.2f s "
+             "%5.0f MB/s %5.2fx wc | peak RSS %5ld MB | %zu events, %zu strides%s\n",
+             aname[w], a[w].wall, a[w].cpu, rw, mb / rw, rw / wc.wall, rc, mb / rc, rc / wc.cpu, a[w].rss_kb / 1024,
+             a[w].nev, a[w].nst, a[w].status ? "  FAILED" : "");
+      bad |= a[w].status != 0;
+      ah[w] = a[w].hash;
+    }
+    printf("  results %s (hash %016llx / %016llx)\n", ah[0] == ah[1] ? "bit-identical" : "DIFFER",
+           (unsigned long long)ah[0], (unsigned long long)ah[1]);
+    bad |= ah[0] != ah[1];
+  }
   if (!given) remove(path);
-  return bad || a.status != 0;
+  return bad;
 }

@@ -9,7 +9,12 @@
  * it takes those files itself (GDI_GAIT_READ_FAST) and leaves a quoted header
  * to the table reader; errors identical to the table reader's, naming
  * file:line and column (truncated last line, text field, ragged row, NUL
- * byte, time going back); every number equal to strtod's. */
+ * byte, time going back); every number equal to strtod's. And the
+ * file-source analysis (gd_gait_read_analyze_csv, src/gyro/gait_stream.c)
+ * against reading into memory and gd_gait_analyze on all those files: every
+ * field of the result the same bit for bit where it takes the file (the 19
+ * Marpino walks, the generated walks with standing), the reader's answer
+ * (errors included) where it leaves it. */
 #define _POSIX_C_SOURCE 200809L /* opendir */
 #include <dirent.h>
 #include <math.h>
@@ -21,6 +26,7 @@
 #include "gaitdyn/gyro/gait_map.h"
 #include "gaitdyn/gyro/gait_read.h"
 #include "gyro/gait_read_internal.h"
+#include "core/internal.h"
 #include "test.h"
 
 #ifndef M_PI
@@ -92,6 +98,53 @@ static void same_analysis(const gdGaitRecording* a, const gdGaitRecording* b, co
   gd_gait_free(&rb);
 }
 
+/* the sensors' axes, signs, biases and still time equal bit for bit */
+static int same_sensors(const gdGaitResult* a, const gdGaitResult* b) {
+  int ok = a->n == b->n && same_bits(a->t0, b->t0) && same_bits(a->rate_hz, b->rate_hz) &&
+           a->n_terminal == b->n_terminal && !memcmp(a->event_segment, b->event_segment, sizeof a->event_segment);
+  for (int s = 0; ok && s < 2; s++)
+    for (int g = 0; ok && g < GD_NSEG; g++) {
+      const gdGaitSensor *x = &a->sensor[s][g], *y = &b->sensor[s][g];
+      ok = x->present == y->present && x->bias_method == y->bias_method && x->n_still == y->n_still &&
+           x->axis.method == y->axis.method && x->axis.sign_method == y->axis.sign_method &&
+           same_bits(x->axis.explained, y->axis.explained) && same_bits(x->sign_score, y->sign_score);
+      for (int k = 0; ok && k < 3; k++) ok = same_bits(x->axis.axis[k], y->axis.axis[k]) && same_bits(x->bias[k], y->bias[k]);
+    }
+  return ok;
+}
+
+/* the file-source analysis (gait_stream.c) against reading into memory and
+ * gd_gait_analyze: every field of the result and of the recording's
+ * description the same, or the file left to the reader (GD_ERR_UNSUPPORTED);
+ * returns 1 when it took the file */
+static int streams_taken, streams_left;
+
+static int same_stream(const char* path, const gdSensorMap* map, const gdGaitReadOptions* o) {
+  gdGaitResult ra, rb;
+  gdGaitRecording a, b;
+  char ea[512] = "", eb[512] = "";
+  int aa = 0, ab = 0;
+  gdStatus sa = gdi_gait_read_analyze_mode(&ra, &a, path, map, o, NULL, GDI_GAIT_ANALYZE_STREAM, &aa, ea, sizeof ea);
+  gdStatus sb = gdi_gait_read_analyze_mode(&rb, &b, path, map, o, NULL, GDI_GAIT_ANALYZE_MEMORY, &ab, eb, sizeof eb);
+  int taken = sa != GD_ERR_UNSUPPORTED;
+  if (taken) {
+    GD_CHECK_MSG(sa == sb && aa == ab, "%s: file source %s, in memory %s", path, gd_status_str(sa), gd_status_str(sb));
+    GD_CHECK_MSG(!a.in.gyro[0][GD_SHANK] && !a.gyro[1][GD_SHANK] && !a.acc[0][GD_FOOT], "%s: arrays kept", path);
+    int ok = a.in.n == b.in.n && a.rows == b.rows && same_bits(a.in.rate_hz, b.in.rate_hz) &&
+             same_bits(a.in.t0, b.in.t0) && !memcmp(a.in.naxes, b.in.naxes, sizeof a.in.naxes) &&
+             !memcmp(a.acc_naxes, b.acc_naxes, sizeof a.acc_naxes) && !strcmp(a.note, b.note) &&
+             a.resampled == b.resampled && a.in.axis_given == b.in.axis_given &&
+             !memcmp(a.in.axis, b.in.axis, sizeof a.in.axis);
+    GD_CHECK_MSG(ok, "%s: the recordings' descriptions differ (note '%s' / '%s')", path, a.note, b.note);
+    if (sa == GD_OK && sb == GD_OK)
+      GD_CHECK_MSG(same_results(&ra, &rb) && same_sensors(&ra, &rb), "%s: the file source's analysis differs", path);
+  }
+  streams_taken += taken, streams_left += !taken;
+  gd_gait_free(&ra), gd_gait_free(&rb);
+  gd_gait_recording_free(&a), gd_gait_recording_free(&b);
+  return taken;
+}
+
 /* read path both ways (map nullable); fast_expected: the one-pass reader must take it itself */
 static void compare(const char* path, const gdSensorMap* map, const gdGaitReadOptions* o, int fast_expected,
                     int analyze) {
@@ -105,6 +158,7 @@ static void compare(const char* path, const gdSensorMap* map, const gdGaitReadOp
   if (fast_expected) GD_CHECK_MSG(sf == GD_OK, "%s: the one-pass reader leaves it: %s", path, ef);
   else GD_CHECK_MSG(sf == GD_ERR_UNSUPPORTED, "%s: the one-pass reader takes it (%s)", path, gd_status_str(sf));
   if (sa == GD_OK && sb == GD_OK && same_recording(&a, &b, path) && analyze) same_analysis(&a, &b, path);
+  if (sa == GD_OK) same_stream(path, map, o);
   gd_gait_recording_free(&a);
   gd_gait_recording_free(&b);
   gd_gait_recording_free(&f);
@@ -119,6 +173,15 @@ static void same_error(const char* path, const gdGaitReadOptions* o, const char*
   GD_CHECK_MSG(sa != GD_OK && sa == sb && !strcmp(ea, eb) && strstr(ea, want),
                "%s: %s / %s, '%s' / '%s' (want '%s')", path, gd_status_str(sa), gd_status_str(sb), ea, eb, want);
   GD_CHECK(a.in.n == 0 && !a.gyro[1][GD_SHANK] && b.in.n == 0);
+  /* the file source leaves a file with an error to the reader */
+  gdGaitResult r;
+  int an = 1;
+  GD_CHECK_MSG(gdi_gait_read_analyze_mode(&r, &a, path, NULL, o, NULL, GDI_GAIT_ANALYZE_STREAM, &an, ea, sizeof ea) ==
+                       GD_ERR_UNSUPPORTED && !an,
+               "%s: the file source takes a file with an error", path);
+  /* and the reading through it gives the reader's error */
+  GD_CHECK(gdi_gait_read_analyze_mode(&r, &a, path, NULL, o, NULL, GDI_GAIT_ANALYZE_AUTO, &an, ea, sizeof ea) == sb &&
+           !an && !strcmp(ea, eb));
 }
 
 static const char* tmp_path(const char* name) {
@@ -133,6 +196,9 @@ static const char* tmp_path(const char* name) {
  * line k of the data (0-based) written by row(); eol the line end */
 typedef void (*rowFn)(FILE* f, size_t i, double t, const double* w, void* user);
 
+/* s of standing (bias and a little noise) at the start and the end of a written walk */
+static double walk_still_s = 0.0;
+
 static const char* write_walk(const char* name, const char* header, size_t n, const char* eol, int last_newline,
                               rowFn row, void* user) {
   const char* path = tmp_path(name);
@@ -145,6 +211,7 @@ static const char* write_walk(const char* name, const char* header, size_t n, co
     for (int k = 0; k < 7; k++) {
       double ph = p + (k >= 3 && k < 6 ? 0.5 : 0.0);
       w[k] = (k % 3 == 2 ? 280.0 : 40.0) * sin(2 * M_PI * ph - 0.3 * k) + 60.0 * sin(4 * M_PI * ph) + 0.7 * k;
+      if (t < walk_still_s || t >= (double)n / 100.0 - walk_still_s) w[k] = 0.7 * k + 0.3 * sin(37.0 * (double)i + k);
     }
     row(f, i, t, w, user);
     if (i + 1 < n || last_newline) fputs(eol, f);
@@ -245,6 +312,20 @@ static void test_generated(void) {
   gdGaitReadOptions o = gd_gait_read_default_options;
   o.rate_hz = 100.0;
   compare(write_walk("fast_notime.csv", WALK_HEADER, 3000, "\n", 1, row_plain, NULL), NULL, &o, 1, 0);
+  /* with standing at both ends (still-window bias): the file-source analysis takes them */
+  walk_still_s = 8.0;
+  int before = streams_taken;
+  compare(write_walk("fast_still.csv", WALK_HEADER, 6000, "\n", 1, row_plain, NULL), NULL, NULL, 1, 1);
+  compare(write_walk("fast_still_crlf.csv", WALK_HEADER, 5000, "\r\n", 0, row_plain, NULL), NULL, NULL, 1, 0);
+  compare(write_walk("fast_still_forms.csv", WALK_HEADER, 6000, "\n", 1, row_forms, "\n"), NULL, NULL, 1, 0);
+  compare(write_walk("fast_still_gaps.csv", WALK_HEADER, 6000, "\n", 1, row_gaps, NULL), NULL, NULL, 1, 1);
+  compare(write_walk("fast_still_notime.csv", WALK_HEADER, 5000, "\n", 1, row_plain, NULL), NULL, &o, 1, 0);
+  compare(write_walk("fast_still_tab.csv", hdr, 5000, "\n", 1, row_delim, &semi), NULL, NULL, 1, 0);
+  GD_CHECK_MSG(streams_taken - before == 6, "the file source took %d of the 6 walks with standing",
+               streams_taken - before);
+  compare(write_walk("fast_still_jitter.csv", WALK_HEADER, 5000, "\n", 1, row_jitter, NULL), NULL, NULL, 1, 0);
+  GD_CHECK_MSG(streams_taken - before == 6, "the file source took a file to resample");
+  walk_still_s = 0.0;
   /* a quoted header name: the table reader's (the same recording) */
   compare(write_walk("fast_quoted.csv",
                      "time_s,\"left_shank_gyr_x_dps\",left_shank_gyr_y_dps,left_shank_gyr_z_dps,right_shank_gyr_x_"
@@ -393,7 +474,7 @@ static void test_real(void) {
   char dir[4096];
   snprintf(dir, sizeof dir, "%s/marpino-walking-young", GD_SHARED_DATA_DIR);
   DIR* d = opendir(dir);
-  int nfiles = 0;
+  int nfiles = 0, taken0 = streams_taken;
   for (struct dirent* e; d && (e = readdir(d)) != NULL;) {
     size_t len = strlen(e->d_name);
     if (len < 5 || strcmp(e->d_name + len - 4, ".csv")) continue;
@@ -403,7 +484,36 @@ static void test_real(void) {
   }
   if (d) closedir(d);
   GD_CHECK_MSG(nfiles >= 19, "%d Marpino files", nfiles);
+  /* thighs, shanks and feet with accelerometers, a foot 50 Hz in 100 Hz rows (repeats filled): all streamed */
+  GD_CHECK_MSG(streams_taken - taken0 == nfiles, "the file source took %d of %d Marpino files", streams_taken - taken0,
+               nfiles);
   printf("real files: 2 gaitmap, %d Marpino, recordings and analyses identical\n", nfiles);
+}
+
+/* every allocation of the file-source analysis made to fail in turn: out of
+ * memory or the reader's answer, nothing left allocated */
+static void test_stream_nomem(void) {
+  walk_still_s = 8.0;
+  const char* p = write_walk("fast_still_nomem.csv", WALK_HEADER, 3000, "\n", 1, row_gaps, NULL);
+  walk_still_s = 0.0;
+  gdGaitResult r;
+  gdGaitRecording rec;
+  char err[512];
+  int an = 0, ok_seen = 0;
+  for (long k = 1; k < 2000 && !ok_seen; k++) {
+    gdi_alloc_reset_counters();
+    gdi_alloc_fail_at(k);
+    gdStatus st = gdi_gait_read_analyze_mode(&r, &rec, p, NULL, NULL, NULL, GDI_GAIT_ANALYZE_STREAM, &an, err, sizeof err);
+    ok_seen = st == GD_OK && gdi_alloc_count() < k;
+    if (getenv("GD_DEBUG_NOMEM")) printf("k %ld st %d count %ld\n", k, st, gdi_alloc_count());
+    gdi_alloc_fail_at(0);
+    GD_CHECK_MSG(st == GD_OK || st == GD_ERR_NOMEM, "allocation %ld failing: %s", k, gd_status_str(st));
+    gd_gait_free(&r);
+    gd_gait_recording_free(&rec);
+    GD_CHECK_MSG(gdi_alloc_outstanding() == 0, "allocation %ld failing: %ld left allocated", k,
+                 gdi_alloc_outstanding());
+  }
+  GD_CHECK_MSG(ok_seen, "the file source never got through");
 }
 
 int main(void) {
@@ -411,5 +521,8 @@ int main(void) {
   test_errors();
   test_numbers();
   test_real();
+  test_stream_nomem();
+  printf("file-source analysis: %d files taken (results identical), %d left to the reader\n", streams_taken,
+         streams_left);
   return gd_test_result();
 }

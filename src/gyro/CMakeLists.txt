@@ -8,6 +8,7 @@ gd_layer(gyro SOURCES
   gait.c
   gait_acc.c
   gait_csv_fast.c
+  gait_stream.c
   gait_map.c
   gait_read.c
   imu.c

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "events_internal.h"
+#include "gait_internal.h"
 #include "imu_internal.h"
 #include "core/internal.h"
 
@@ -47,13 +48,36 @@ static size_t block_average(double* out, const double* xyz, size_t n, size_t k) 
 #define AXIS_RATE 20.0
 #define AXIS_CHUNK_S 300.0
 #define AXIS_CHUNKS 12
+size_t gdi_gait_axis_chunks(size_t nd, double rate_d, size_t* gap, size_t* clen) {
+  size_t cl = (size_t)(AXIS_CHUNK_S * rate_d);
+  if (nd <= (size_t)AXIS_CHUNKS * cl) {
+    *gap = 0, *clen = nd;
+    return 1;
+  }
+  *gap = nd / AXIS_CHUNKS, *clen = cl;
+  return AXIS_CHUNKS;
+}
+
 static size_t decimate(double* out, const double* xyz, size_t n, size_t k, double rate_d) {
-  size_t nd = n / k, clen = (size_t)(AXIS_CHUNK_S * rate_d);
-  if (nd <= (size_t)AXIS_CHUNKS * clen) return block_average(out, xyz, n, k);
-  size_t gap = nd / AXIS_CHUNKS, m = 0;
-  for (size_t c = 0; c < AXIS_CHUNKS; c++)
-    m += block_average(out + 3 * m, xyz + 3 * (c * gap * k), clen * k, k);
+  size_t gap, clen, nc = gdi_gait_axis_chunks(n / k, rate_d, &gap, &clen), m = 0;
+  if (nc == 1) return block_average(out, xyz, n, k);
+  for (size_t c = 0; c < nc; c++) m += block_average(out + 3 * m, xyz + 3 * (c * gap * k), clen * k, k);
   return m;
+}
+
+/* one run of the pipeline: the input's shape, and where its full-rate rates
+ * come from (src NULL: in->gyro) */
+typedef struct gaitRun {
+  gdGaitResult* r;
+  const gdGaitInput* in;
+  const gdiGaitSource* src;
+  int has[2][GD_NSEG]; /* sensor measured */
+} gaitRun;
+
+/* sensor (side, g) decimated by k into out (src: as the source gives it) */
+static size_t decimated(const gaitRun* q, int side, int g, double* out, size_t k, double rate_d) {
+  if (q->src) return q->src->decimated(q->src->user, side, g, out, k, rate_d);
+  return decimate(out, q->in->gyro[side][g], q->in->n, k, rate_d);
 }
 
 /* detect events of one leg on its projected shank rate; append to ev.
@@ -76,24 +100,26 @@ static gdStatus leg_events(gdEvent** ev, size_t* nev, size_t* cap, const double*
   return st;
 }
 
-/* the events of both legs in time order: each leg's detection comes in
- * time order, so the two runs are merged (O(n); on equal keys the left leg
- * first, as the stable gd_events_sort puts them); a run out of order falls
- * back to the sort. The merged array is exactly sized. */
+/* the events of both legs in time order into a new array *out (a, each
+ * leg's run as detected, is kept for the thighs' signs): each leg's detection
+ * comes in time order, so the two runs are merged (O(n); on equal keys the
+ * left leg first, as the stable gd_events_sort puts them); a run out of order
+ * falls back to the sort. */
 static int run_sorted(const gdEvent* a, size_t n) {
   for (size_t i = 1; i < n; i++)
     if (a[i].time < a[i - 1].time || (a[i].time == a[i - 1].time && a[i].type < a[i - 1].type)) return 0;
   return 1;
 }
 
-static gdStatus sort_events(gdEvent** ev, size_t nev, size_t nl) {
-  gdEvent* a = *ev;
+static gdStatus sort_events(gdEvent** out, const gdEvent* a, size_t nev, size_t nl) {
+  gdEvent* m = gdi_malloc((nev + 1) * sizeof *m);
+  if (!m) return GD_ERR_NOMEM;
+  *out = m;
   if (!run_sorted(a, nl) || !run_sorted(a + nl, nev - nl)) {
-    gd_events_sort(a, nev);
+    memcpy(m, a, nev * sizeof *m);
+    gd_events_sort(m, nev);
     return GD_OK;
   }
-  gdEvent* m = gdi_malloc(nev * sizeof *m);
-  if (!m) return GD_ERR_NOMEM;
   size_t i = 0, j = nl, k = 0;
   while (i < nl && j < nev) {
     /* right first only when strictly earlier (time, then type) */
@@ -102,16 +128,14 @@ static gdStatus sort_events(gdEvent** ev, size_t nev, size_t nl) {
   }
   while (i < nl) m[k++] = a[i++];
   while (j < nev) m[k++] = a[j++];
-  gdi_free(a);
-  *ev = m;
   return GD_OK;
 }
 
 /* the sensor a leg's events come from: the foot when there is one (its
  * contact events are sharper, docs/gyro.md §3.2), else the shank; -1 none */
-static int event_segment(const gdGaitInput* in, int side) {
-  if (in->gyro[side][GD_FOOT]) return GD_FOOT;
-  if (in->gyro[side][GD_SHANK]) return GD_SHANK;
+static int event_segment(const gaitRun* q, int side) {
+  if (q->has[side][GD_FOOT]) return GD_FOOT;
+  if (q->has[side][GD_SHANK]) return GD_SHANK;
   return -1;
 }
 
@@ -171,17 +195,17 @@ static size_t flag_terminal(gdStride* st, size_t nst, double* const w[2], size_t
   }
   return c;
 }
-
-/* step 1 of a leg: the sagittal axis and sign of each of its sensors th, sh,
- * ft (nullable), given or found on the rates decimated by k to rate_d Hz
- * (dec[2] and tmp are scratch of the decimated length) */
-static gdStatus leg_axes(gdGaitResult* r, const gdGaitInput* in, const gdGaitSettings* s,
-                         const gdImuSettings* is, int side, const double* th, const double* sh,
-                         const double* ft, double* dec[2], double* tmp, size_t k, double rate_d) {
+/* step 1 of a leg: the sagittal axis and sign of each of its sensors (th, sh,
+ * ft: measured and used), given or found on the rates decimated by k to
+ * rate_d Hz (dec[2] and tmp are scratch of the decimated length) */
+static gdStatus leg_axes(const gaitRun* q, const gdGaitSettings* s, const gdImuSettings* is, int side, int th,
+                         int sh, int ft, double* dec[2], double* tmp, size_t k, double rate_d) {
+  gdGaitResult* r = q->r;
+  const gdGaitInput* in = q->in;
   gdGaitSensor* S = &r->sensor[side][GD_SHANK];
   gdGaitSensor* T = &r->sensor[side][GD_THIGH];
   gdGaitSensor* F = &r->sensor[side][GD_FOOT];
-  size_t n = in->n, nd = 0;
+  size_t nd = 0;
   gdStatus st = GD_OK;
   if (in->axis_given) {
     for (int g = 0; g < GD_NSEG; g++) {
@@ -191,12 +215,12 @@ static gdStatus leg_axes(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
     }
   } else {
     if (sh) {
-      nd = decimate(dec[1], sh, n, k, rate_d);
+      nd = decimated(q, side, GD_SHANK, dec[1], k, rate_d);
       GD_TRY(gd_imu_axis_pca(&S->axis, dec[1], nd, rate_d, is));
       GD_TRY(gd_imu_axis_sign_shank(&S->axis, dec[1], nd, rate_d, &S->sign_score));
     }
     if (th) {
-      decimate(dec[0], th, n, k, rate_d);
+      decimated(q, side, GD_THIGH, dec[0], k, rate_d);
       GD_TRY(gd_imu_axis_pca(&T->axis, dec[0], nd, rate_d, is));
       gd_imu_project(tmp, dec[1], nd, S->axis.axis, NULL);
       GD_TRY(gd_imu_axis_sign_partner(&T->axis, dec[0], tmp, nd, &T->sign_score));
@@ -218,10 +242,10 @@ static gdStatus leg_axes(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
     }
     if (ft) {
       /* the foot: signed by its shank when the leg has one, else by its own rule */
-      nd = decimate(dec[0], ft, n, k, rate_d);
+      nd = decimated(q, side, GD_FOOT, dec[0], k, rate_d);
       GD_TRY(gd_imu_axis_pca(&F->axis, dec[0], nd, rate_d, is));
       if (sh) {
-        decimate(dec[1], sh, n, k, rate_d); /* the hinge may have thinned it */
+        decimated(q, side, GD_SHANK, dec[1], k, rate_d); /* the hinge may have thinned it */
         gd_imu_project(tmp, dec[1], nd, S->axis.axis, NULL);
         st = gd_imu_axis_sign_partner(&F->axis, dec[0], tmp, nd, &F->sign_score);
       } else {
@@ -231,6 +255,15 @@ static gdStatus leg_axes(gdGaitResult* r, const gdGaitInput* in, const gdGaitSet
     }
   }
   return st;
+}
+
+/* does a sensor of the leg lack still windows (its bias then comes from
+ * leg_periodic_bias)? */
+static int needs_periodic(const gdGaitResult* r, int side) {
+  int need = 0;
+  for (int g = 0; g < GD_NSEG; g++)
+    need |= r->sensor[side][g].present && r->sensor[side][g].bias_method != GD_BIAS_STATIONARY;
+  return need;
 }
 
 /* step 3 of a leg: the sensors without still windows get the mean rate over
@@ -244,10 +277,7 @@ static gdStatus leg_periodic_bias(gdGaitResult* r, const gdGaitInput* in, int si
   double rate = in->rate_hz;
   const double* ex = in->gyro[side][eseg];
   gdGaitSensor* E = &r->sensor[side][eseg];
-  int need_periodic = 0;
-  for (int g = 0; g < GD_NSEG; g++)
-    need_periodic |= r->sensor[side][g].present && r->sensor[side][g].bias_method != GD_BIAS_STATIONARY;
-  if (!need_periodic) return GD_OK;
+  if (!needs_periodic(r, side)) return GD_OK;
   gd_imu_project(r->w[side][eseg], ex, n, E->axis.axis, E->bias);
   size_t n0 = r->nev;
   gdStatus e = leg_events(&r->ev, &r->nev, cap, r->w[side][eseg], n, in->t0, rate, side, es, ws, scratch,
@@ -280,12 +310,8 @@ static gdStatus leg_periodic_bias(gdGaitResult* r, const gdGaitInput* in, int si
   return GD_OK;
 }
 
-/* strides of each leg from the sorted events, bouts, turns, terminal
- * strides and temporal parameters (r's events and sagittal rates are set) */
-static gdStatus strides_and_temporal(gdGaitResult* r, const gdGaitInput* in, const gdTemporalSettings* ts) {
-  size_t n = in->n;
-  double rate = in->rate_hz;
-  /* strides of each leg */
+/* the strides of each leg from the sorted events, and the bouts */
+static gdStatus strides_and_bouts(gdGaitResult* r, const gdTemporalSettings* ts) {
   r->st = gdi_malloc((r->nev + 1) * sizeof *r->st);
   if (!r->st) return GD_ERR_NOMEM;
   for (int side = 0; side < 2; side++) {
@@ -294,17 +320,27 @@ static gdStatus strides_and_temporal(gdGaitResult* r, const gdGaitInput* in, con
                            ts->max_stride_time));
     r->nst += m;
   }
-
-  /* bouts, turns, temporal parameters */
   GD_TRY(gd_temporal_bouts(r->st, r->nst, ts, &r->nbout));
   r->net_rot = gdi_malloc((r->nst + 1) * sizeof(double));
   r->tp = gdi_malloc((r->nst + 1) * sizeof *r->tp);
-  if (!r->net_rot || !r->tp) return GD_ERR_NOMEM;
-  for (size_t j = 0; j < r->nst; j++) {
+  return r->net_rot && r->tp ? GD_OK : GD_ERR_NOMEM;
+}
+
+int gdi_gait_turn_segment(const gdGaitInput* in, int side) {
+  return in->naxes[side][GD_SHANK] == 3 ? GD_SHANK : in->naxes[side][GD_FOOT] == 3 ? GD_FOOT : -1;
+}
+
+/* turns (from in->gyro unless the source gave them), terminal strides and
+ * temporal parameters (r's strides, events and sagittal rates are set) */
+static gdStatus turns_and_temporal(gdGaitResult* r, const gaitRun* q, const gdTemporalSettings* ts) {
+  const gdGaitInput* in = q->in;
+  size_t n = in->n;
+  double rate = in->rate_hz;
+  for (size_t j = 0; j < r->nst && !q->src; j++) {
     int side = r->st[j].side;
     r->net_rot[j] = NAN;
     /* the heading change about the shank's (else the foot's) non-sagittal axes */
-    int g = in->naxes[side][GD_SHANK] == 3 ? GD_SHANK : in->naxes[side][GD_FOOT] == 3 ? GD_FOOT : -1;
+    int g = gdi_gait_turn_segment(in, side);
     if (g < 0) continue;
     GD_TRY(gd_temporal_turns(&r->st[j], 1, in->gyro[side][g], n, r->sensor[side][g].axis.axis,
                            r->sensor[side][g].bias, rate, ts, &r->net_rot[j]));
@@ -318,27 +354,12 @@ static gdStatus strides_and_temporal(gdGaitResult* r, const gdGaitInput* in, con
   return gd_temporal_compute(r->tp, r->st, r->nst, r->ev, r->nev);
 }
 
-gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSettings* s) {
-  return gd_gait_analyze_acc(r, in, NULL, s);
-}
-
-gdStatus gd_gait_analyze_acc(gdGaitResult* r, const gdGaitInput* in, const gdGaitAcc* ga,
-                             const gdGaitSettings* s) {
-  if (!r || !in) return GD_ERR_ARG;
-  memset(r, 0, sizeof *r);
-  if (!s) s = &gd_gait_default_settings;
-  const gdImuSettings* is = s->imu ? s->imu : &gd_imu_default_settings;
-  const gdEventSettings* es_shank = s->events ? s->events : &gd_events_default_settings;
-  const gdEventSettings* es_foot = s->foot_events ? s->foot_events : &gd_events_foot_settings;
-  const gdTemporalSettings* ts = s->temporal ? s->temporal : &gd_temporal_default_settings;
-  size_t n = in->n;
-  double rate = in->rate_hz;
-  if (!(rate > 0) || (double)n < 2.0 * rate) return GD_ERR_ARG;
-  if (event_segment(in, GD_LEFT) < 0 && event_segment(in, GD_RIGHT) < 0) return GD_ERR_ARG;
-  r->n = n, r->t0 = in->t0, r->rate_hz = rate;
-  /* still-window bias of the sensors of legs with a shank or a foot, and
-   * the check that every input is finite, in one pass over each recording
-   * (NaN and Inf survive a sum of x·0: Inf − Inf is NaN) */
+/* the still-window bias of the sensors of legs with a shank or a foot, and
+ * the check that every input is finite, in one pass over each recording
+ * (NaN and Inf survive a sum of x·0: Inf − Inf is NaN) */
+static gdStatus bias_and_finite(const gaitRun* q, const gdImuSettings* is) {
+  if (q->src) return q->src->stats(q->src->user, q->r, is);
+  const gdGaitInput* in = q->in;
   gdStatus bias_err = GD_OK;
   int finite_all = 1;
   for (int side = 0; side < 2; side++)
@@ -346,37 +367,72 @@ gdStatus gd_gait_analyze_acc(gdGaitResult* r, const gdGaitInput* in, const gdGai
       const double* x = in->gyro[side][g];
       if (!x) continue;
       int fin = 0, checked = 0;
-      if (event_segment(in, side) >= 0) {
-        gdGaitSensor* G = &r->sensor[side][g];
-        gdStatus b = gdi_imu_bias_stationary(G->bias, &G->n_still, &fin, x, n, rate, is);
+      if (event_segment(q, side) >= 0) {
+        gdGaitSensor* G = &q->r->sensor[side][g];
+        gdStatus b = gdi_imu_bias_stationary(G->bias, &G->n_still, &fin, x, in->n, in->rate_hz, is);
         if (b == GD_OK) G->bias_method = GD_BIAS_STATIONARY;
         if (b == GD_OK || b == GD_ERR_NODATA) checked = 1;
         else if (bias_err == GD_OK) bias_err = b; /* the pass did not run */
       }
       if (!checked) {
         double acc = 0;
-        for (size_t i = 0; i < 3 * n; i++) acc += x[i] * 0.0;
+        for (size_t i = 0; i < 3 * in->n; i++) acc += x[i] * 0.0;
         fin = isfinite(acc);
       }
       if (!fin) finite_all = 0;
     }
-  if (!finite_all || bias_err != GD_OK) {
+  return finite_all ? bias_err : GD_ERR_NONFINITE;
+}
+
+gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSettings* s) {
+  return gd_gait_analyze_acc(r, in, NULL, s);
+}
+
+gdStatus gd_gait_analyze_acc(gdGaitResult* r, const gdGaitInput* in, const gdGaitAcc* ga,
+                             const gdGaitSettings* s) {
+  return gdi_gait_analyze_src(r, in, NULL, ga, s);
+}
+
+gdStatus gdi_gait_analyze_src(gdGaitResult* r, const gdGaitInput* in, const gdiGaitSource* src, const gdGaitAcc* ga,
+                              const gdGaitSettings* s) {
+  if (!r || !in) return GD_ERR_ARG;
+  memset(r, 0, sizeof *r);
+  if (!s) s = &gd_gait_default_settings;
+  const gdImuSettings* is = s->imu ? s->imu : &gd_imu_default_settings;
+  const gdEventSettings* es_shank = s->events ? s->events : &gd_events_default_settings;
+  const gdEventSettings* es_foot = s->foot_events ? s->foot_events : &gd_events_foot_settings;
+  const gdTemporalSettings* ts = s->temporal ? s->temporal : &gd_temporal_default_settings;
+  gaitRun q = {r, in, src, {{0}}};
+  for (int side = 0; side < 2; side++)
+    for (int g = 0; g < GD_NSEG; g++) q.has[side][g] = src ? src->has[side][g] : in->gyro[side][g] != NULL;
+  size_t n = in->n;
+  double rate = in->rate_hz;
+  if (!(rate > 0) || (double)n < 2.0 * rate) return GD_ERR_ARG;
+  if (event_segment(&q, GD_LEFT) < 0 && event_segment(&q, GD_RIGHT) < 0) return GD_ERR_ARG;
+  if (src && ga) return GD_ERR_UNSUPPORTED; /* a source gives no accelerometers */
+  r->n = n, r->t0 = in->t0, r->rate_hz = rate;
+  gdStatus st = bias_and_finite(&q, is);
+  if (st != GD_OK) {
     memset(r, 0, sizeof *r);
-    return finite_all ? bias_err : GD_ERR_NONFINITE;
+    return st;
   }
 
-  gdStatus st = GD_OK;
   size_t k = rate > 2 * AXIS_RATE ? (size_t)(rate / AXIS_RATE) : 1; /* block size to ~20 Hz */
   /* the blocks drop up to k − 1 samples at the end: a recording just over
    * the 2 s minimum would give the axis estimate (gd_imu_axis_pca, 2 s too)
    * less than 2 s; it is then estimated at the full rate */
   if ((double)(n / k) < 2.0 * (rate / (double)k)) k = 1;
   double rate_d = rate / (double)k;
-  size_t nd = n / k, nd_all = nd;
+  size_t nd = n / k, nd_all = nd, gap, clen;
+  /* the decimated rates of a source: the chunks the axes use, not the
+   * detector's scratch (it then takes its own) */
+  if (src) nd = gdi_gait_axis_chunks(nd, rate_d, &gap, &clen) * clen;
   double* dec[2] = {gdi_malloc(3 * (nd + 1) * sizeof(double)), gdi_malloc(3 * (nd + 1) * sizeof(double))};
   double* tmp = gdi_malloc((nd + 1) * sizeof(double));
   double* scratch = NULL; /* n doubles for the detector when a leg has no thigh buffer to lend */
-  size_t cap = 0, nev_left = 0;
+  gdEvent* ev_legs = NULL; /* the events of each leg as detected, for the thigh's sign */
+  size_t cap = 0, leg0[2] = {0, 0}, leg1[2] = {0, 0};
+  size_t dec_n = src ? 3 * (nd + 1) : 3 * (nd_all + 1);
   if (!dec[0] || !dec[1] || !tmp) {
     st = GD_ERR_NOMEM;
     goto fail;
@@ -384,7 +440,7 @@ gdStatus gd_gait_analyze_acc(gdGaitResult* r, const gdGaitInput* in, const gdGai
   /* room for the events of every leg with an event sensor at once (no
    * growth and copy between the legs) */
   for (int side = 0; side < 2; side++) {
-    int e = event_segment(in, side);
+    int e = event_segment(&q, side);
     if (e >= 0) cap += gd_events_capacity(n, rate, e == GD_FOOT ? es_foot : es_shank);
   }
   r->ev = gdi_malloc(cap * sizeof *r->ev);
@@ -393,27 +449,17 @@ gdStatus gd_gait_analyze_acc(gdGaitResult* r, const gdGaitInput* in, const gdGai
     goto fail;
   }
 
+  /* 1. axes and the rate buffers (the still-window bias is known) */
   for (int side = 0; side < 2; side++) {
-    const double* th = in->gyro[side][GD_THIGH];
-    const double* sh = in->gyro[side][GD_SHANK];
-    const double* ft = in->gyro[side][GD_FOOT];
-    gdGaitSensor* S = &r->sensor[side][GD_SHANK];
-    gdGaitSensor* T = &r->sensor[side][GD_THIGH];
-    gdGaitSensor* F = &r->sensor[side][GD_FOOT];
-    int eseg = event_segment(in, side);
+    int th = q.has[side][GD_THIGH], sh = q.has[side][GD_SHANK], ft = q.has[side][GD_FOOT];
+    int eseg = event_segment(&q, side);
     r->event_segment[side] = eseg < 0 ? 0 : eseg;
-    if (!sh) th = NULL; /* a thigh without its shank gives nothing (its sign needs the shank) */
-    S->present = sh != NULL, T->present = th != NULL, F->present = ft != NULL;
+    if (!sh) th = 0; /* a thigh without its shank gives nothing (its sign needs the shank) */
+    r->sensor[side][GD_SHANK].present = sh, r->sensor[side][GD_THIGH].present = th;
+    r->sensor[side][GD_FOOT].present = ft;
     if (eseg < 0) continue; /* no events on this leg */
-    gdGaitSensor* E = &r->sensor[side][eseg];
-    const double* ex = in->gyro[side][eseg];
-    const gdEventSettings* es = eseg == GD_FOOT ? es_foot : es_shank;
-
-    /* 1. axes */
-    st = leg_axes(r, in, s, is, side, th, sh, ft, dec, tmp, k, rate_d);
+    st = leg_axes(&q, s, is, side, th, sh, ft, dec, tmp, k, rate_d);
     if (st != GD_OK) goto fail;
-
-    /* 2. rate buffers (the still-window bias is known) */
     for (int g = 0; g < GD_NSEG; g++) {
       if (!r->sensor[side][g].present) continue;
       r->w[side][g] = gdi_malloc(n * sizeof(double));
@@ -422,9 +468,23 @@ gdStatus gd_gait_analyze_acc(gdGaitResult* r, const gdGaitInput* in, const gdGai
         goto fail;
       }
     }
-    double still = (double)E->n_still / rate;
+    double still = (double)r->sensor[side][eseg].n_still / rate;
     if (still > r->still_s) r->still_s = still;
+    /* a source's rates need their bias before its pass: no periodic bias */
+    if (src && needs_periodic(r, side)) {
+      st = GD_ERR_UNSUPPORTED;
+      goto fail;
+    }
+  }
+  /* a source's shanks and feet in one pass */
+  if (src && (st = src->rates(src->user, r)) != GD_OK) goto fail;
 
+  /* 2. per leg: bias without still windows, sagittal rates, events */
+  for (int side = 0; side < 2; side++) {
+    int eseg = event_segment(&q, side);
+    if (eseg < 0) continue;
+    gdGaitSensor* E = &r->sensor[side][eseg];
+    const gdEventSettings* es = eseg == GD_FOOT ? es_foot : es_shank;
     /* the detector's scratch: the thigh's rate buffer before the thigh is
      * projected into it, else one buffer shared by the legs */
     double* ws = r->w[side][GD_THIGH];
@@ -436,53 +496,61 @@ gdStatus gd_gait_analyze_acc(gdGaitResult* r, const gdGaitInput* in, const gdGai
       }
       ws = scratch;
     }
-
-    /* 3. without still windows: first detection, then the mean over whole strides */
-    st = leg_periodic_bias(r, in, side, eseg, es, ws, dec[0], 3 * (nd_all + 1), &cap, ts->max_stride_time);
-    if (st != GD_OK) goto fail;
-
-    /* 4. sagittal rates and events (the event sensor first: the thigh's
-     * buffer is the detector's scratch until the thigh is projected into it) */
-    gd_imu_project(r->w[side][eseg], ex, n, E->axis.axis, E->bias);
-    size_t n_leg = r->nev;
-    gdStatus e = leg_events(&r->ev, &r->nev, &cap, r->w[side][eseg], n, in->t0, rate, side, es, ws, dec[0],
-                            3 * (nd_all + 1));
+    if (!src) {
+      /* without still windows: first detection, then the mean over whole strides */
+      st = leg_periodic_bias(r, in, side, eseg, es, ws, dec[0], dec_n, &cap, ts->max_stride_time);
+      if (st != GD_OK) goto fail;
+      gd_imu_project(r->w[side][eseg], in->gyro[side][eseg], n, E->axis.axis, E->bias);
+    }
+    leg0[side] = r->nev;
+    gdStatus e = leg_events(&r->ev, &r->nev, &cap, r->w[side][eseg], n, in->t0, rate, side, es, ws, dec[0], dec_n);
     if (e != GD_OK && e != GD_ERR_NODATA) {
       st = e;
       goto fail;
     }
+    leg1[side] = r->nev;
     /* heel strikes of a shank refined by its accelerometer's impact (optional) */
     if (ga && ga->acc[side][GD_SHANK] && eseg == GD_SHANK) {
-      st = gd_events_refine_hs_impact(r->ev + n_leg, r->nev - n_leg, side, ga->acc[side][GD_SHANK], n, in->t0, rate,
-                                      GD_HS_IMPACT_BEFORE_S, GD_HS_IMPACT_AFTER_S, NULL);
+      st = gd_events_refine_hs_impact(r->ev + leg0[side], r->nev - leg0[side], side, ga->acc[side][GD_SHANK], n,
+                                      in->t0, rate, GD_HS_IMPACT_BEFORE_S, GD_HS_IMPACT_AFTER_S, NULL);
       if (st != GD_OK) goto fail;
     }
-    if (side == GD_LEFT) nev_left = r->nev;
-    if (sh && eseg != GD_SHANK) gd_imu_project(r->w[side][GD_SHANK], sh, n, S->axis.axis, S->bias);
-    if (th) gd_imu_project(r->w[side][GD_THIGH], th, n, T->axis.axis, T->bias);
-    /* 5. the thigh's sign from its stances, now that the leg's events are known */
-    if (th && !in->axis_given) {
-      st = sign_thigh_by_stance(T, r->w[side][GD_THIGH], n, rate, r->ev + n_leg, r->nev - n_leg,
-                                ts->max_stride_time);
-      if (st != GD_OK) goto fail;
-    }
+    const gdGaitSensor* S = &r->sensor[side][GD_SHANK];
+    if (!src && S->present && eseg != GD_SHANK)
+      gd_imu_project(r->w[side][GD_SHANK], in->gyro[side][GD_SHANK], n, S->axis.axis, S->bias);
   }
-
   if (r->nev == 0) {
     st = GD_ERR_NODATA;
     goto fail;
   }
-  st = sort_events(&r->ev, r->nev, nev_left);
+
+  /* 3. both legs' events in time order, strides, bouts */
+  ev_legs = r->ev;
+  r->ev = NULL;
+  st = sort_events(&r->ev, ev_legs, r->nev, leg1[GD_LEFT]);
+  if (st == GD_OK) st = strides_and_bouts(r, ts);
   if (st != GD_OK) goto fail;
 
-  st = strides_and_temporal(r, in, ts);
+  /* 4. the thighs' rates (a source's in one pass with the turns), then their
+   * sign from the leg's stances */
+  if (src) st = src->thighs_and_turns(src->user, r, ts);
+  for (int side = 0; side < 2 && !src; side++) {
+    const gdGaitSensor* T = &r->sensor[side][GD_THIGH];
+    if (T->present && r->w[side][GD_THIGH])
+      gd_imu_project(r->w[side][GD_THIGH], in->gyro[side][GD_THIGH], n, T->axis.axis, T->bias);
+  }
+  for (int side = 0; side < 2 && st == GD_OK; side++)
+    if (r->sensor[side][GD_THIGH].present && r->w[side][GD_THIGH] && !in->axis_given)
+      st = sign_thigh_by_stance(&r->sensor[side][GD_THIGH], r->w[side][GD_THIGH], n, rate, ev_legs + leg0[side],
+                                leg1[side] - leg0[side], ts->max_stride_time);
+  if (st == GD_OK) st = turns_and_temporal(r, &q, ts);
   if (st != GD_OK) goto fail;
 
-  gdi_free(dec[0]), gdi_free(dec[1]), gdi_free(tmp), gdi_free(scratch);
+  gdi_free(dec[0]), gdi_free(dec[1]), gdi_free(tmp), gdi_free(scratch), gdi_free(ev_legs);
   return GD_OK;
 
 fail:
-  gdi_free(dec[0]), gdi_free(dec[1]), gdi_free(tmp), gdi_free(scratch);
+  gdi_free(dec[0]), gdi_free(dec[1]), gdi_free(tmp), gdi_free(scratch), gdi_free(ev_legs);
   gd_gait_free(r);
   return st;
 }

@@ -124,6 +124,8 @@ gdStatus gdi_fcsv_open(gdiFastCsv* fc, const char* path, int header_rows) {
   if (st != GD_OK) return unsupported(fc, "header");
   fc->pos = p;
   fc->consumed = (double)p;
+  fc->data_offset = (long)p;
+  fc->progress_hi = 1.0;
   /* rows expected: from the lines of the rest of the first block */
   size_t lines = 0, probe = fc->len - p < ((size_t)256 << 10) ? fc->len - p : (size_t)256 << 10;
   for (const char* q = fc->buf + p; (q = memchr(q, '\n', (size_t)(fc->buf + p + probe - q))) != NULL; q++) lines++;
@@ -225,7 +227,7 @@ static gdStatus grow(gdiFcsvGroup* g, size_t ng, size_t cap) {
 static void bases(double** base, size_t* step, const int* dst, const size_t* off, const gdiFcsvGroup* g,
                   size_t ncols, double* sink) {
   for (size_t j = 0; j < ncols; j++) {
-    base[j] = dst[j] < 0 ? sink : g[dst[j]].v + off[j];
+    base[j] = dst[j] == GDI_FCSV_SKIP ? NULL : dst[j] < 0 ? sink : g[dst[j]].v + off[j];
     step[j] = dst[j] < 0 ? 0 : g[dst[j]].stride;
   }
 }
@@ -238,6 +240,16 @@ static int parse_row(const char** pp, char delim, size_t ncols, double* const* b
   for (size_t j = 0;; j++) {
     const char* f = p;
     double v;
+    if (j < ncols && !base[j]) { /* a field not wanted: passed over */
+      while (*p != delim && *p != '\n') p++;
+      if (*p == delim) {
+        p++;
+        continue;
+      }
+      if (j + 1 != ncols) return 0;
+      *pp = p + 1;
+      return 1;
+    }
     int fast = gdi_fcsv_number(&p, &v) && (*p == delim || *p == '\n' || (*p == '\r' && p[1] == '\n'));
     if (!fast) {
       for (p = f; *p != delim && *p != '\n';) p++;
@@ -287,18 +299,21 @@ static int parse_rows(gdiFastCsv* fc, size_t end, size_t stop, size_t ncols, dou
   return 1;
 }
 
-gdStatus gdi_fcsv_read(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
-                       size_t* nrows, int* nonfinite, gdProgressFn progress, void* progress_user) {
-  size_t ncols = fc->hdr->ncols, n = 0, cap = fc->rows_est;
+/* the rows of the file into the groups' arrays: grown as needed (sink
+ * NULL), else handed to sink every cap rows and at the end */
+static gdStatus read_rows(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
+                          size_t cap, gdiFcsvSink sink, void* sink_user, size_t* nrows, gdProgressFn progress,
+                          void* progress_user) {
+  size_t ncols = fc->hdr->ncols, n = 0, total = 0;
   double** base = gdi_malloc((ncols + 1) * sizeof *base);
   size_t* step = gdi_malloc((ncols + 1) * sizeof *step);
-  double sink = 0.0, next_report = 0.0;
+  double sink_val = 0.0, next_report = 0.0;
   gdStatus st = base && step ? grow(groups, ngroups, cap) : GD_ERR_NOMEM;
-  if (st == GD_ERR_NOMEM && base && step && cap > 65536) { /* the guess too large to reserve: grow as needed */
+  if (st == GD_ERR_NOMEM && !sink && base && step && cap > 65536) { /* the guess too large to reserve: grow as needed */
     for (size_t k = 0; k < ngroups; k++) gdi_free(groups[k].v), groups[k].v = NULL;
     st = grow(groups, ngroups, cap = 65536);
   }
-  if (st == GD_OK) bases(base, step, dst, off, groups, ncols, &sink);
+  if (st == GD_OK) bases(base, step, dst, off, groups, ncols, &sink_val);
   while (st == GD_OK) {
     /* the complete lines of the block */
     size_t end = fc->len;
@@ -320,19 +335,104 @@ gdStatus gdi_fcsv_read(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcs
       break;
     }
     fc->consumed += (double)(fc->pos - pos0);
-    if (n == cap) { /* more rows than expected */
+    if (n == cap && sink) { /* a full chunk to the caller */
+      st = sink(sink_user, n);
+      total += n, n = 0;
+    } else if (n == cap) { /* more rows than expected */
       cap += cap / 2 + 4096;
       st = grow(groups, ngroups, cap);
-      if (st == GD_OK) bases(base, step, dst, off, groups, ncols, &sink);
+      if (st == GD_OK) bases(base, step, dst, off, groups, ncols, &sink_val);
     }
     double f = fc->size > 0 ? fc->consumed / fc->size : 0.0;
     if (progress && f >= next_report && f < 1.0) {
-      progress(progress_user, f, "reading");
+      progress(progress_user, fc->progress_lo + (fc->progress_hi - fc->progress_lo) * f, "reading");
       next_report = f + 0.005;
     }
   }
+  if (st == GD_OK && sink && n) st = sink(sink_user, n);
+  *nrows = total + n;
   gdi_free(base);
   gdi_free(step);
+  return st;
+}
+
+/* field col of the line at p (ending at the '\n' at e): 1 with its value,
+ * 0 when the line has fewer fields or the field is not read here */
+static int line_field(const char* p, const char* e, char delim, long col, double* v) {
+  for (long j = 0; j < col; j++) {
+    const char* d = memchr(p, delim, (size_t)(e - p));
+    if (!d) return 0;
+    p = d + 1;
+  }
+  const char* f = p;
+  if (gdi_fcsv_number(&p, v) && (*p == delim || *p == '\n' || (*p == '\r' && p[1] == '\n'))) return 1;
+  const char* end = memchr(f, delim, (size_t)(e - f));
+  if (!end) end = e;
+  size_t n = (size_t)(end - f);
+  if (n && f[n - 1] == '\r' && end == e) n--;
+  return slow_field(f, n, v) != 0;
+}
+
+gdStatus gdi_fcsv_scan(gdiFastCsv* fc, long col, double** v, size_t* nrows) {
+  size_t n = 0, cap = 0;
+  *v = NULL;
+  for (;;) {
+    size_t end = fc->len;
+    while (end > fc->pos && fc->buf[end - 1] != '\n') end--;
+    if (end == fc->pos) {
+      if (fc->len - fc->pos >= GDI_FCSV_BLOCK) return unsupported(fc, "a line longer than a block");
+      if (refill(fc) == 0) break;
+      if (ferror(fc->f)) return unsupported(fc, "read error");
+      continue;
+    }
+    const char* p = fc->buf + fc->pos;
+    const char* e = fc->buf + end;
+    while (p < e) {
+      const char* nl = memchr(p, '\n', (size_t)(e - p));
+      char c = *p;
+      if ((c == '#' || c == ' ' || c == '\t' || c == '\r' || c == '\n') &&
+          (c == '#' || blank_line(p, (size_t)(nl - p) + 1))) {
+        p = nl + 1;
+        continue;
+      }
+      if (col >= 0 && n == cap) {
+        size_t nc = cap ? cap + cap / 2 : fc->rows_est;
+        double* g = gdi_realloc(*v, nc * sizeof *g);
+        if (!g) return GD_ERR_NOMEM;
+        *v = g, cap = nc;
+      }
+      if (col >= 0 && !line_field(p, nl, fc->delim, col, &(*v)[n])) return unsupported(fc, "a row the scan does not read");
+      n++;
+      p = nl + 1;
+    }
+    fc->pos = end;
+  }
+  *nrows = n;
+  return GD_OK;
+}
+
+gdStatus gdi_fcsv_stream(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
+                         size_t chunk_rows, gdiFcsvSink sink, void* sink_user, size_t* nrows, gdProgressFn progress,
+                         void* progress_user) {
+  gdStatus st = read_rows(fc, dst, off, groups, ngroups, chunk_rows, sink, sink_user, nrows, progress, progress_user);
+  for (size_t k = 0; k < ngroups; k++) gdi_free(groups[k].v), groups[k].v = NULL;
+  return st;
+}
+
+gdStatus gdi_fcsv_rewind(gdiFastCsv* fc) {
+  if (fseek(fc->f, fc->data_offset, SEEK_SET) != 0) return unsupported(fc, "cannot seek");
+  fc->len = fc->pos = 0;
+  fc->eof = 0;
+  fc->nonfinite = 0;
+  fc->consumed = (double)fc->data_offset;
+  refill(fc);
+  return ferror(fc->f) ? unsupported(fc, "read error") : GD_OK;
+}
+
+gdStatus gdi_fcsv_read(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
+                       size_t* nrows, int* nonfinite, gdProgressFn progress, void* progress_user) {
+  size_t n = 0;
+  gdStatus st = read_rows(fc, dst, off, groups, ngroups, fc->rows_est, NULL, NULL, &n, progress, progress_user);
   if (st != GD_OK) {
     for (size_t k = 0; k < ngroups; k++) gdi_free(groups[k].v), groups[k].v = NULL;
     return st;

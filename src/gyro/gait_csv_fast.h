@@ -44,6 +44,10 @@ typedef struct gdiFastCsv {
   size_t rows_est;    /* data rows expected from the size and the first block */
   int nonfinite;      /* a NaN or Inf (or empty) field was read */
   char why[160];      /* the reason for GD_ERR_UNSUPPORTED */
+  long data_offset;   /* byte of the file where the data rows start */
+  double progress_lo, progress_hi; /* the fraction of the file read is reported as lo + (hi − lo)·f
+                                      (0, 1 from gdi_fcsv_open; a caller reading the file several
+                                      times gives each reading its share) */
 } gdiFastCsv;
 
 /* Open path and read its header (header_rows rows; blank and '#' lines
@@ -52,8 +56,11 @@ typedef struct gdiFastCsv {
  * file that cannot be opened or whose header is wrong). */
 gdStatus gdi_fcsv_open(gdiFastCsv* fc, const char* path, int header_rows);
 
+#define GDI_FCSV_SKIP (-2) /* dst[j] of a column passed over unread (a file already checked) */
+
 /* Read every data row. Column j of the file goes to groups[dst[j]].v[row *
- * stride + off[j]] (dst[j] < 0: checked, not kept); the groups' arrays are
+ * stride + off[j]] (dst[j] < 0: checked, not kept; GDI_FCSV_SKIP: not even
+ * checked); the groups' arrays are
  * allocated here (v NULL on entry). *nrows: the data rows; *nonfinite: 1 when
  * a field was NaN, Inf or empty (0: every value finite). progress (nullable)
  * gets the fraction of the file read, stage "reading", every 1/200 of it as
@@ -62,6 +69,27 @@ gdStatus gdi_fcsv_open(gdiFastCsv* fc, const char* path, int header_rows);
  * GD_ERR_UNSUPPORTED (fc->why); on error the arrays are freed. */
 gdStatus gdi_fcsv_read(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
                        size_t* nrows, int* nonfinite, gdProgressFn progress, void* progress_user);
+
+/* gdi_fcsv_read in chunks, in little memory: the groups' arrays (v NULL on
+ * entry) hold chunk_rows rows, and each time they are full, and once at the
+ * end with the rest, sink(user, rows) gets them (rows [0, rows) of the
+ * arrays; it returns GD_OK to go on, any other status stops the reading
+ * with it). *nrows: all the data rows. The arrays are freed at the end. */
+typedef gdStatus (*gdiFcsvSink)(void* user, size_t rows);
+gdStatus gdi_fcsv_stream(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
+                         size_t chunk_rows, gdiFcsvSink sink, void* sink_user, size_t* nrows, gdProgressFn progress,
+                         void* progress_user);
+
+/* Count the data rows (*nrows) and read field col of each (col >= 0) into
+ * *v (allocated here, the caller frees it also on error; NULL for col < 0),
+ * parsed as gdi_fcsv_read parses it, from the reader's position on: a quick
+ * reading of one column (the rows' other fields are not looked at, so a later
+ * gdi_fcsv_read may still refuse the file). GD_ERR_NOMEM; GD_ERR_UNSUPPORTED
+ * (fc->why): a field not read here. */
+gdStatus gdi_fcsv_scan(gdiFastCsv* fc, long col, double** v, size_t* nrows);
+
+/* Back to the first data row, for another reading of the file. GD_ERR_UNSUPPORTED (fc->why). */
+gdStatus gdi_fcsv_rewind(gdiFastCsv* fc);
 
 /* Close the file and free the header and the block (not the groups). */
 void gdi_fcsv_close(gdiFastCsv* fc);

@@ -47,15 +47,7 @@ const gdGaitReadOptions gd_gait_read_default_options = {
 static const char* const side_name[2] = {"left", "right"};
 static const char* const seg_name[GD_NSEG] = {"thigh", "shank", "foot"};
 
-/* a gyroscope or accelerometer column recognised from its name */
-typedef struct gyroCol {
-  size_t col;
-  int side, seg, axis;
-  double factor; /* to rad/s (gyroscope) or m/s^2 (accelerometer) */
-  size_t fcol;   /* column of the file (1 = time) for messages; 0: name only (CSV) */
-  int vec;       /* 1: one component of a Vec3 cell (.sto IMU column) */
-  int acc;       /* 1: accelerometer channel (specific force) */
-} gyroCol;
+typedef gdiGaitCol gyroCol;
 
 /* have[side][seg][k]: gyroscope axis k (0..2) or accelerometer axis k − ACC (3..5) found */
 #define ACC 3
@@ -226,7 +218,7 @@ static gdStatus find_columns(const gdTable* t, const char* path, long hline, int
 
 /* the longest run of missing samples interpolated at rate (NaN runs; gaps
  * between time stamps), at most n */
-static size_t gap_samples(double max_gap_s, double rate, size_t n) {
+size_t gdi_gait_gap_samples(double max_gap_s, double rate, size_t n) {
   double g = floor(max_gap_s * rate);
   return g < (double)n ? (size_t)g : n;
 }
@@ -249,7 +241,7 @@ static gdStatus check_time(const gdTable* t, const double* tv, size_t tc, size_t
 static gdStatus check_time_gaps(const gdTable* t, const double* tv, const char* path, const gdGaitReadOptions* o,
                                 double rate, size_t n, char* err, size_t err_sz) {
   if (!tv) return GD_OK;
-  double maxgap = (double)gap_samples(o->max_gap_s, rate, n);
+  double maxgap = (double)gdi_gait_gap_samples(o->max_gap_s, rate, n);
   for (size_t i = 0; i + 1 < n; i++) {
     double missing = (tv[i + 1] - tv[i]) * rate - 1.0;
     GD_RETURN_IF(missing > maxgap + 0.5, GD_ERR_NODATA, err, err_sz,
@@ -402,7 +394,7 @@ static gdStatus build(gdGaitRecording* rec, const gdTable* t, const double* tv, 
   /* gaps: NaN runs up to max_gap_s are interpolated */
   double rate_est = tc >= 0 ? gd_imu_rate_from_time(tv, n) : rate;
   if (!(rate_est > 0)) return GD_ERR_NOMEM; /* times increase strictly: only its scratch can fail */
-  size_t maxgap = gap_samples(o->max_gap_s, rate_est, n);
+  size_t maxgap = gdi_gait_gap_samples(o->max_gap_s, rate_est, n);
   GD_TRY(check_time_gaps(t, tc >= 0 ? tv : NULL, path, o, isfinite(rate) ? rate : rate_est, n, err, err_sz));
   GD_TRY(check_channels(rec, t, path, o, gc, ng, n, maxgap, gaps, err, err_sz));
   GD_TRY(check_gravity(rec, have, n, path, err, err_sz));
@@ -422,16 +414,24 @@ static gdStatus build(gdGaitRecording* rec, const gdTable* t, const double* tv, 
    * and noted (its sagittal axis comes from the gyroscope, anchor.h) */
   gdGaitInput* gi = &rec->in;
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < GD_NSEG; g++) {
-      gi->gyro[s][g] = rec->gyro[s][g];
-      gi->naxes[s][g] = have[s][g][0] + have[s][g][1] + have[s][g][2];
-    }
+    for (int g = 0; g < GD_NSEG; g++) gi->gyro[s][g] = rec->gyro[s][g];
+  gdi_gait_describe(rec, have, o, n, t0, rate);
+  GD_RETURN_IF((double)n < o->min_duration_s * rate, GD_ERR_NODATA, err, err_sz,
+               "%s: %.2f s of data; at least %g s are needed", path, (double)n / rate, o->min_duration_s);
+  return GD_OK;
+}
+
+void gdi_gait_describe(gdGaitRecording* rec, int have[2][GD_NSEG][6], const gdGaitReadOptions* o, size_t n,
+                       double t0, double rate) {
+  gdGaitInput* gi = &rec->in;
+  for (int s = 0; s < 2; s++)
+    for (int g = 0; g < GD_NSEG; g++) gi->naxes[s][g] = have[s][g][0] + have[s][g][1] + have[s][g][2];
   for (int s = 0; s < 2; s++)
     for (int g = 0; g < GD_NSEG; g++) {
       int na = have[s][g][ACC] + have[s][g][ACC + 1] + have[s][g][ACC + 2];
       if (!na) continue;
       rec->acc_naxes[s][g] = na;
-      if (!gi->gyro[s][g]) {
+      if (!gi->naxes[s][g]) {
         size_t ln = strlen(rec->note);
         if (ln + 3 < sizeof rec->note)
           snprintf(rec->note + ln, sizeof rec->note - ln, "%s%s %s accelerometer without a gyroscope (not anchored)",
@@ -443,9 +443,6 @@ static gdStatus build(gdGaitRecording* rec, const gdTable* t, const double* tv, 
     gi->axis_given = 1;
     gi->axis[o->axis] = o->flip ? -1.0 : 1.0;
   }
-  GD_RETURN_IF((double)n < o->min_duration_s * rate, GD_ERR_NODATA, err, err_sz,
-               "%s: %.2f s of data; at least %g s are needed", path, (double)n / rate, o->min_duration_s);
-  return GD_OK;
 }
 
 /* the options of both readers */
@@ -824,6 +821,10 @@ static void mark_repeats(double* const* ch, size_t nch, size_t stride, size_t n,
     for (size_t c = 0; c < nch; c++) ch[c][stride * i] = NAN;
     rep++;
   }
+  gdi_gait_repeats_note(note, note_sz, sensor, rep, n, rate);
+}
+
+void gdi_gait_repeats_note(char* note, size_t note_sz, const char* sensor, size_t rep, size_t n, double rate) {
   if (!rep) return;
   char msg[200];
   if (rep * 10 >= n * 3) /* 30 % or more: a sensor slower than the rows */
@@ -841,7 +842,7 @@ static void mark_repeats(double* const* ch, size_t nch, size_t stride, size_t n,
  * (gd_csv_read) for every file the first does not take */
 
 /* the columns of a CSV: by name and unit, or by the map; *tc the time column (-1: none) */
-static gdStatus find_csv_columns(const gdTable* t, const char* path, const gdSensorMap* map,
+gdStatus gdi_gait_csv_columns(const gdTable* t, const char* path, const gdSensorMap* map,
                                  const gdGaitReadOptions* o, gyroCol* gc, size_t* ng, int have[2][GD_NSEG][6],
                                  long* tc, char* err, size_t err_sz) {
   if (!map) {
@@ -895,7 +896,7 @@ static gdStatus read_csv_table(gdGaitRecording* rec, const char* path, const gdS
   gyroCol* gc = gdi_calloc(map ? 6 * map->nsensors + 1 : t->ncols + 1, sizeof *gc);
   gdStatus st = gc ? GD_OK : GD_ERR_NOMEM;
   if (st == GD_OK && n < 2) st = gdi_errf(err, err_sz, GD_ERR_NODATA, "%s: no data rows", path);
-  if (st == GD_OK) st = find_csv_columns(t, path, map, o, gc, &ng, have, &tc, err, err_sz);
+  if (st == GD_OK) st = gdi_gait_csv_columns(t, path, map, o, gc, &ng, have, &tc, err, err_sz);
   double* tv = tc >= 0 ? t->col[tc].v : NULL;
   if (st == GD_OK && map) st = map_prepare(rec, t, tv, tc, map, o, gc, ng, n, err, err_sz);
   if (st == GD_OK) st = fill_from_table(rec, t, gc, ng, have);
@@ -945,7 +946,7 @@ static gdStatus read_csv_fast(gdGaitRecording* rec, const char* path, const gdSe
   int nonfinite = 0;
   gdiFcsvGroup grp[GDI_FCSV_GROUPS];
   if (st == GD_OK && !(gc && dst && off)) st = GD_ERR_NOMEM;
-  if (st == GD_OK) st = find_csv_columns(fc.hdr, path, map, o, gc, &ng, have, &tc, why, why_sz);
+  if (st == GD_OK) st = gdi_gait_csv_columns(fc.hdr, path, map, o, gc, &ng, have, &tc, why, why_sz);
   if (st == GD_OK) st = fast_layout(fc.hdr, gc, ng, have, tc, dst, off, grp, &ngrp, slot);
   if (st == GD_OK) st = gdi_fcsv_read(&fc, dst, off, grp, ngrp, &n, &nonfinite, o->progress, o->progress_user);
   double* tv = NULL;
@@ -972,15 +973,21 @@ static gdStatus read_csv_fast(gdGaitRecording* rec, const char* path, const gdSe
   return read_finish(st, rec, path, NULL, gc, why, why_sz);
 }
 
+gdStatus gdi_gait_csv_options(gdGaitReadOptions* ro, const char* path, const gdSensorMap* map,
+                              const gdGaitReadOptions* opt, char* err, size_t err_sz) {
+  *ro = opt ? *opt : gd_gait_read_default_options;
+  if (map && !(ro->rate_hz > 0) && !map->time[0]) ro->rate_hz = map->rate_hz; /* the map's rate for untimed rows */
+  return check_options(path, ro, err, err_sz);
+}
+
 gdStatus gdi_gait_read_csv_mode(gdGaitRecording* rec, const char* path, const gdSensorMap* map,
                                 const gdGaitReadOptions* opt, int mode, char* err, size_t err_sz) {
   GD_RETURN_IF(!rec || !path, GD_ERR_ARG, err, err_sz, "gait: no recording or path");
   memset(rec, 0, sizeof *rec);
   GD_RETURN_IF(map && map->nsensors > GD_MAP_MAX_SENSORS, GD_ERR_ARG, err, err_sz,
                "%s: map with %zu sensors (at most %d)", path, map->nsensors, GD_MAP_MAX_SENSORS);
-  gdGaitReadOptions ro = opt ? *opt : gd_gait_read_default_options;
-  if (map && !(ro.rate_hz > 0) && !map->time[0]) ro.rate_hz = map->rate_hz; /* the map's rate for untimed rows */
-  GD_TRY(check_options(path, &ro, err, err_sz));
+  gdGaitReadOptions ro;
+  GD_TRY(gdi_gait_csv_options(&ro, path, map, opt, err, err_sz));
   if (mode != GDI_GAIT_READ_TABLE) {
     char why[512] = "";
     gdStatus st = read_csv_fast(rec, path, map, &ro, why, sizeof why);

@@ -492,46 +492,24 @@ static void window_stats(double mean[3], double sd[3], double* fin, const double
   }
 }
 
-/* mark still windows: per-axis SD below the limit, and the window mean close
- * to the median of the still-window means (slow constant rotation excluded) */
-static gdStatus still_windows(unsigned char* mark, size_t* nwin_out, size_t* wlen_out,
-                              double bias[3], double* fin, const double* xyz, size_t n,
-                              double rate_hz, const gdImuSettings* s) {
-  size_t w = (size_t)lround(s->still_window * rate_hz);
-  if (w < 2) w = 2;
-  size_t nw = n / w;
-  *nwin_out = nw;
-  *wlen_out = w;
-  if (nw == 0) return GD_ERR_NODATA;
-  double* means = gdi_malloc(3 * nw * sizeof *means);
-  double* tmp = gdi_malloc(nw * sizeof *tmp);
-  if (!means || !tmp) {
-    gdi_free(means);
-    gdi_free(tmp);
-    return GD_ERR_NOMEM;
-  }
-  size_t nstill = 0;
-  for (size_t k = 0; k < nw; k++) {
-    double m[3], sd[3];
-    window_stats(m, sd, fin, xyz, k * w, w);
-    mark[k] = sd[0] < s->still_max_sd && sd[1] < s->still_max_sd && sd[2] < s->still_max_sd;
-    if (mark[k]) {
-      for (int a = 0; a < 3; a++) means[3 * nstill + a] = m[a];
-      nstill++;
-    }
-  }
-  if (nstill == 0) {
-    gdi_free(means);
-    gdi_free(tmp);
-    return GD_ERR_NODATA;
-  }
+int gdi_imu_window_still(double mean[3], double* fin, const double* xyz, size_t w, const gdImuSettings* s) {
+  double sd[3];
+  window_stats(mean, sd, fin, xyz, 0, w);
+  return sd[0] < s->still_max_sd && sd[1] < s->still_max_sd && sd[2] < s->still_max_sd;
+}
 
+gdStatus gdi_imu_still_finish(unsigned char* mark, size_t nw, const double* means, size_t nstill, double bias[3],
+                              const gdImuSettings* s) {
+  if (nstill == 0) return GD_ERR_NODATA;
+  double* tmp = gdi_malloc(nstill * sizeof *tmp);
+  if (!tmp) return GD_ERR_NOMEM;
   /* median of the still means per axis */
   double med[3];
   for (int a = 0; a < 3; a++) {
     for (size_t k = 0; k < nstill; k++) tmp[k] = means[3 * k + a];
     med[a] = median_inplace(tmp, nstill);
   }
+  gdi_free(tmp);
 
   /* keep windows near the median; bias = mean over them */
   double acc[3] = {0};
@@ -547,11 +525,32 @@ static gdStatus still_windows(unsigned char* mark, size_t* nwin_out, size_t* wle
     for (int a = 0; a < 3; a++) acc[a] += m[a];
     kept++;
   }
-  gdi_free(means);
-  gdi_free(tmp);
   if (kept == 0) return GD_ERR_NODATA;
   for (int a = 0; a < 3; a++) bias[a] = acc[a] / (double)kept;
   return GD_OK;
+}
+
+/* mark still windows: per-axis SD below the limit, and the window mean close
+ * to the median of the still-window means (slow constant rotation excluded) */
+static gdStatus still_windows(unsigned char* mark, size_t* nwin_out, size_t* wlen_out,
+                              double bias[3], double* fin, const double* xyz, size_t n,
+                              double rate_hz, const gdImuSettings* s) {
+  size_t w = (size_t)lround(s->still_window * rate_hz);
+  if (w < 2) w = 2;
+  size_t nw = n / w;
+  *nwin_out = nw;
+  *wlen_out = w;
+  if (nw == 0) return GD_ERR_NODATA;
+  double* means = gdi_malloc(3 * nw * sizeof *means);
+  if (!means) return GD_ERR_NOMEM;
+  size_t nstill = 0;
+  for (size_t k = 0; k < nw; k++) {
+    mark[k] = (unsigned char)gdi_imu_window_still(means + 3 * nstill, fin, xyz + 3 * k * w, w, s);
+    nstill += mark[k];
+  }
+  gdStatus st = gdi_imu_still_finish(mark, nw, means, nstill, bias, s);
+  gdi_free(means);
+  return st;
 }
 
 gdStatus gd_imu_bias_stationary(double bias[3], size_t* n_still, const double* xyz, size_t n,

@@ -106,6 +106,32 @@ typedef struct gdGaitRecording {
 GD_API gdStatus gd_gait_read_csv(gdGaitRecording* rec, const char* path, const gdGaitReadOptions* opt,
                                  char* err, size_t err_sz);
 
+/* Read the gyroscope CSV `path` (through the sensor map `map` as
+ * gd_gait_read_csv_map reads it, or NULL) and run gd_gait_analyze on it
+ * (settings s, NULL: defaults), with the result gd_gait_read_csv +
+ * gd_gait_analyze give, bit for bit, in far less memory for a long recording:
+ * from GD_GAIT_STREAM_MIN_MB of file on, the file is read four times (its
+ * time column, then three times its rates) and only the sagittal rates are
+ * kept (src/gyro/gait_stream.c; docs/gyro.md §5.1; 24 h of 4 sensors: 336
+ * instead of 1131 MB); then *rec describes the
+ * recording (in.n, t0, rate_hz, naxes, acc_naxes, rows, note) but holds no
+ * arrays (rec->in.gyro, rec->gyro and rec->acc NULL; a caller that needs the
+ * rates or accelerometers, e.g. gd_zupt_gait or gd_gait_analyze_acc, reads
+ * with gd_gait_read_csv). A file that this reading does not take exactly as
+ * the reader does (time stamps to resample, NaN runs too long, an error, a
+ * sensor without still windows, a foot-only leg with a 3-axis accelerometer,
+ * ...) is read into memory as before, rec then holding the arrays. *analysed (nullable): 1 when the file was read, so that
+ * a status other than GD_OK is gd_gait_analyze's (no message in err); 0: a
+ * reading error of gd_gait_read_csv(_map), message in err. Free r with
+ * gd_gait_free and rec with gd_gait_recording_free. The progress bar of opt
+ * covers the readings. The file must not be written to meanwhile (a change in
+ * its number of rows sends it to the in-memory path). */
+#define GD_GAIT_STREAM_MIN_MB 64
+struct gdSensorMap;
+GD_API gdStatus gd_gait_read_analyze_csv(gdGaitResult* r, gdGaitRecording* rec, const char* path,
+                                         const struct gdSensorMap* map, const gdGaitReadOptions* opt,
+                                         const gdGaitSettings* s, int* analysed, char* err, size_t err_sz);
+
 /* Free the arrays of a recording and zero it (NULL accepted). */
 GD_API void gd_gait_recording_free(gdGaitRecording* rec);
 
