@@ -406,8 +406,15 @@ int gd_cmd_gyro(int argc, char** argv) {
     fprintf(stderr, "%s: more than one input file ('%s', '%s'; several are for an Xsens map)\n", CMD, ins[0], ins[1]);
     return GD_EXIT_USAGE;
   }
-  if (st == GD_OK)
+  /* a plain CSV without --hs-impact: read and analysed in one (a long one in little memory, gait_read.h) */
+  gdGaitResult r;
+  memset(&r, 0, sizeof r);
+  int together = !mapin && !hs_impact && gd_io_format_from_path(in) != GD_FORMAT_MOT, analysed = 0;
+  gdStatus done = GD_OK;
+  if (st == GD_OK && together) st = gd_gait_read_analyze_csv(&r, &rec, in, NULL, &ro, NULL, &analysed, err, sizeof err);
+  else if (st == GD_OK)
     st = mapin ? gd_gait_read_map(&rec, ins, nin, &map, &ro, err, sizeof err) : gd_gait_read(&rec, in, &ro, err, sizeof err);
+  if (analysed) done = st, st = GD_OK;
   if (st != GD_OK) {
     fprintf(stderr, "%s: %s\n", CMD, err[0] ? err : gd_status_str(st));
     return st == GD_ERR_ARG ? GD_EXIT_USAGE : GD_EXIT_FAIL;
@@ -417,13 +424,11 @@ int gd_cmd_gyro(int argc, char** argv) {
   int resampled = rec.resampled;
   const gdGaitInput* gi = &rec.in;
   gdSpatial* sp = NULL;
-  gdGaitResult r;
-  memset(&r, 0, sizeof r);
 
   /* the pipeline; with --hs-impact the shank accelerometers time the heel strikes */
   gdGaitAcc acc;
   gd_gait_acc_of_recording(&acc, &rec);
-  st = gd_gait_analyze_acc(&r, gi, hs_impact ? &acc : NULL, NULL);
+  st = analysed ? done : gd_gait_analyze_acc(&r, gi, hs_impact ? &acc : NULL, NULL);
   if (st == GD_ERR_NODATA) {
     fprintf(stderr,
             "%s: %s: no walking found: no mid-swing peak of the shank or foot rate above 50 deg/s "
@@ -450,7 +455,7 @@ int gd_cmd_gyro(int argc, char** argv) {
 
   /* stride length and velocity (spatial.h) */
   const char* sl_note = NULL;
-  int any_thigh = gi->gyro[0][0] || gi->gyro[1][0];
+  int any_thigh = gi->naxes[0][0] || gi->naxes[1][0];
   if (!isfinite(lt)) sl_note = "not computed: give --height or --thigh-length/--shank-length";
   else if (!any_thigh) sl_note = "not computed: no thigh gyroscope";
   else {

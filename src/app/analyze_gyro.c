@@ -309,11 +309,11 @@ static gdStatus hs_impact_result(cJSON* root, const gdGaitResult* r, const gdGai
   return GD_OK;
 }
 
-/* the pipeline on a recording (acc nullable: no impact refinement), its
- * failures in words */
-static gdStatus gyro_analyze(gdGaitResult* r, const gdGaitRecording* rec, const gdGaitAcc* acc, const char* path,
-                             char* err, size_t err_sz) {
-  gdStatus st = gd_gait_analyze_acc(r, &rec->in, acc, NULL);
+/* the pipeline on a recording (acc nullable: no impact refinement; done
+ * non-NULL: its status, r already computed), its failures in words */
+static gdStatus gyro_analyze(gdGaitResult* r, const gdGaitRecording* rec, const gdGaitAcc* acc, const gdStatus* done,
+                             const char* path, char* err, size_t err_sz) {
+  gdStatus st = done ? *done : gd_gait_analyze_acc(r, &rec->in, acc, NULL); /* done: already run */
   if (st == GD_ERR_NODATA)
     return gdi_errf(err, err_sz, st,
                     "%s: no walking found: no mid-swing peak of the shank or foot rate above 50 deg/s (standing "
@@ -348,7 +348,7 @@ static gdStatus gyro_stride_length(gdSpatial** spp, const char** note, const gdM
   gdSpatial* sp = gdi_calloc(r->nst + 1, sizeof *sp);
   *spp = sp;
   if (!sp) return GD_ERR_NOMEM;
-  int any_thigh = rec->in.gyro[0][GD_THIGH] || rec->in.gyro[1][GD_THIGH];
+  int any_thigh = rec->in.naxes[0][GD_THIGH] || rec->in.naxes[1][GD_THIGH];
   gdStatus st = GD_OK;
   if (any_thigh) {
     gdSpatialInput si;
@@ -394,7 +394,12 @@ gdStatus gdi_gyro_run_file(const gdModel* m, const char* path, const char* dir, 
     ro.progress = slice_progress;
     ro.progress_user = (void*)q;
   }
-  gdStatus st = read_gyro(&rec, path, q->s, &ro, err, err_sz);
+  /* a plain CSV without hs_impact: read and analysed in one (a long one in little memory, gait_read.h) */
+  int together = !q->s->map_path && !q->s->hs_impact && gd_io_format_from_path(path) != GD_FORMAT_MOT, analysed = 0;
+  gdStatus st = together ? gd_gait_read_analyze_csv(&r, &rec, path, NULL, &ro, NULL, &analysed, err, err_sz)
+                         : read_gyro(&rec, path, q->s, &ro, err, err_sz);
+  gdStatus done = st;
+  if (analysed) st = GD_OK;
   if (st == GD_ERR_ARG && !q->s->map_path)
     return gdi_errf(err, err_sz, GD_ERR_FORMAT,
                     "%s:1: no time_s column (evenly spaced rows without times: gaitdyn gyro --rate HZ)", path);
@@ -402,7 +407,7 @@ gdStatus gdi_gyro_run_file(const gdModel* m, const char* path, const char* dir, 
   /* with hs_impact, the shank accelerometers' impacts time the heel strikes (gait.h) */
   gdGaitAcc acc;
   gd_gait_acc_of_recording(&acc, &rec);
-  st = gyro_analyze(&r, &rec, q->s->hs_impact ? &acc : NULL, path, err, err_sz);
+  st = gyro_analyze(&r, &rec, q->s->hs_impact ? &acc : NULL, analysed ? &done : NULL, path, err, err_sz);
 
   const char* sl_note = NULL;
   if (st == GD_OK) st = gyro_stride_length(&sp, &sl_note, m, &r, &rec, path, err, err_sz);
