@@ -18,7 +18,8 @@
   .ms_lowpass_hz = 5.0, .ev_lowpass_hz = 30.0, .ms_min_rate = 50.0 * GD_DEG, .ms_adapt = 0.8,     \
   .ms_min_interval = 0.5, .ms_min_drop = 0.6, .hs_window = 1.5, .hs_min_delay = 0.05,          \
   .to_window = 1.5, .to_max_rate = -20.0 * GD_DEG, .to_refine = 0.0, .to_zero_crossing = 0,       \
-  .valley_prominence = 0.35, .min_swing = 0.1, .max_swing = 1.5
+  .valley_prominence = 0.35, .min_swing = 0.1, .max_swing = 1.5, .swing_ref_rate = 220.0 * GD_DEG,    \
+  .swing_scale_min = 0.5, .ms_max_rel = 0.15, .hs_min_stance = 0.4, .ms_min_stride_rel = 0.7
 
 /* shank: HS at the valley after mid-swing */
 const gdEventSettings gd_events_default_settings = {EVENT_RULES, .hs_zero_crossing = 0};
@@ -108,6 +109,54 @@ static size_t find_ms(long* ms, const double* y, size_t n, double thr, size_t mi
   return m;
 }
 
+static int cmp_double(const void* a, const void* b);
+
+/* the first valley of y in [from, hi) below `below` that rises by prom after it before hi (or is
+ * the window's last sample); -1: none. im: the MS the rise may not pass back over */
+static long first_valley(const double* y, size_t n, size_t im, size_t from, size_t hi, double below,
+                         double prom) {
+  for (size_t i = from; i < hi; i++) {
+    if (!is_valley(y, n, i) || !(y[i] < below)) continue;
+    if (valley_rise(y, i, +1, im, hi) < prom && i + 1 < hi) continue;
+    return (long)i;
+  }
+  return -1;
+}
+
+/* median of x[0..k), sorted in place; 0 when k = 0 */
+static double median(double* x, size_t k) {
+  if (k == 0) return 0.0;
+  qsort(x, k, sizeof *x, cmp_double);
+  return k % 2 ? x[k / 2] : 0.5 * (x[k / 2 - 1] + x[k / 2]);
+}
+
+/* the walker's typical swing (docs/gyro.md §4.3) from the MS candidates above swing_scale_min ·
+ * ms_min_rate that reach at least half the largest (small first and last steps and stray peaks do
+ * not count): *A their median peak, *T the median interval between consecutive ones, in samples
+ * (0 with fewer than two). 0 / 0 without candidates; GD_ERR_NOMEM. ms: scratch. */
+static gdStatus typical_swing(double* A, double* T, long* ms, const double* wl, size_t nl, const gdEventSettings* s,
+                              size_t min_gap, size_t drop_win) {
+  *A = 0.0, *T = 0.0;
+  size_t m = find_ms(ms, wl, nl, s->swing_scale_min * s->ms_min_rate, min_gap, drop_win, s->ms_min_drop);
+  if (m == 0) return GD_OK;
+  double* pk = gdi_malloc(2 * m * sizeof *pk);
+  if (!pk) return GD_ERR_NOMEM;
+  double* iv = pk + m;
+  double top = 0;
+  for (size_t j = 0; j < m; j++) top = fmax(top, wl[ms[j]]);
+  size_t k = 0, ni = 0;
+  long last = -1;
+  for (size_t j = 0; j < m; j++) {
+    if (wl[ms[j]] < 0.5 * top) continue;
+    pk[k++] = wl[ms[j]];
+    if (last >= 0) iv[ni++] = (double)(ms[j] - last);
+    last = ms[j];
+  }
+  *A = median(pk, k), *T = median(iv, ni);
+  gdi_free(pk);
+  return GD_OK;
+}
+
 gdStatus gd_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w, size_t n,
                           double t0, double rate_hz, int side, const gdEventSettings* s) {
   return gdi_events_detect(ev, cap, nev, w, n, t0, rate_hz, side, s, NULL, NULL, 0);
@@ -164,17 +213,34 @@ gdStatus gdi_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w
   /* adaptive MS threshold: Greene th2 = 0.8·mean(ω | ω > mean ω) */
   double mean = 0;
   for (size_t j = 0; j < nl; j++) mean += wl[j] / (double)nl;
-  double thr = s->ms_min_rate;
+  double adaptive = 0;
   if (s->ms_adapt > 0) {
     double acc = 0;
     size_t c = 0;
     for (size_t j = 0; j < nl; j++)
       if (wl[j] > mean) acc += wl[j], c++;
-    if (c > 0 && s->ms_adapt * acc / (double)c > thr) thr = s->ms_adapt * acc / (double)c;
+    if (c > 0) adaptive = s->ms_adapt * acc / (double)c;
   }
 
   size_t min_gap = (size_t)lround(s->ms_min_interval * rate_l);
   size_t drop_win = (size_t)lround(s->to_window * rate_l);
+  /* the thresholds follow the walker's own swing speed A: the MS threshold stays below
+   * ms_max_rel · A (the adaptive one grows with the share of walking in the recording, the fixed
+   * floor does not follow a slow walker; a small first or last step is still a step), but above
+   * swing_scale_min · ms_min_rate; the HS valley prominence shrinks with A below swing_ref_rate */
+  double scale = 1.0, A = 0.0, T = 0.0;
+  if (s->swing_ref_rate > 0 || s->ms_max_rel > 0) {
+    st = typical_swing(&A, &T, ms, wl, nl, s, min_gap > 0 ? min_gap : 1, drop_win);
+    if (st != GD_OK) goto done;
+  }
+  /* one leg does not swing twice within a fraction of its stride: of two MS closer than
+   * ms_min_stride_rel · T the larger wins (a lower threshold must not take a stance-phase bump
+   * for a swing) */
+  if (s->ms_min_stride_rel > 0 && (double)min_gap < s->ms_min_stride_rel * T)
+    min_gap = (size_t)lround(s->ms_min_stride_rel * T);
+  if (s->swing_ref_rate > 0 && A > 0) scale = fmin(1.0, fmax(s->swing_scale_min, A / s->swing_ref_rate));
+  double thr = fmax(adaptive, s->ms_min_rate);
+  if (s->ms_max_rel > 0 && A > 0) thr = fmax(s->swing_scale_min * s->ms_min_rate, fmin(thr, s->ms_max_rel * A));
   size_t nms = find_ms(ms, wl, nl, thr, min_gap > 0 ? min_gap : 1, drop_win, s->ms_min_drop);
   if (nms == 0) {
     st = GD_ERR_NODATA;
@@ -199,6 +265,8 @@ gdStatus gdi_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w
   size_t hs_win = (size_t)lround(s->hs_window * rate_hz);
   size_t to_win = (size_t)lround(s->to_window * rate_hz);
   double prom = s->valley_prominence;
+  double prom_hs = prom * scale;
+  size_t stance = (size_t)lround(s->hs_min_stance * rate_hz);
 
   for (size_t m = 0; m < nms; m++) {
     /* search windows bounded by the neighbouring MS */
@@ -229,14 +297,18 @@ gdStatus gdi_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w
     }
 
     /* HS: first valley after MS below the mean rate (Greene th5), prominent */
-    long ihs = -1;
     size_t hi = im + hs_win < next_ms ? im + hs_win : next_ms;
     if (hi > n - 1) hi = n - 1;
-    for (size_t i = im + (hs_delay > 0 ? hs_delay : 1); i < hi; i++) {
-      if (!is_valley(we, n, i) || !(we[i] < mean)) continue;
-      if (valley_rise(we, i, +1, im, hi) < prom && i + 1 < hi) continue;
-      ihs = (long)i;
-      break;
+    size_t from = im + (hs_delay > 0 ? hs_delay : 1);
+    long ihs = first_valley(we, n, im, from, hi, mean, prom_hs);
+    /* a contact starts a stance: with another swing to come, a valley less than hs_min_stance
+     * before its MS is that swing's pre-swing valley, not this one's contact (after a small first
+     * step whose contact valley is too shallow); the contact is then sought before that, with the
+     * prominence in proportion to this swing's peak against the walker's typical one */
+    if (m + 1 < nms && stance > 0 && (ihs < 0 || (size_t)ihs + stance > next_ms)) {
+      size_t hi2 = next_ms > stance ? next_ms - stance : 0;
+      double own = A > 0 ? fmin(1.0, fmax(s->swing_scale_min, we[im] / A)) : 1.0;
+      ihs = first_valley(we, n, im, from, hi2 < hi ? hi2 : hi, mean, prom_hs * own);
     }
 
     /* foot sensors: contact ends where the pitch rate climbs through zero */

@@ -75,6 +75,29 @@ typedef struct gdEventSettings {
   double valley_prominence; /* rad/s a valley must rise on both sides to count (0.35 = 20 deg/s) */
   double min_swing;       /* s, minimal TO->HS (0.1 s, Aminian/Kiernan) */
   double max_swing;       /* s, maximal TO->HS (1.5 s) */
+  double swing_ref_rate;  /* rad/s, the slowest typical swing peak valley_prominence holds for
+                             (220 deg/s: the young adults of docs/gyro.md §4.2 swing at 226-431).
+                             When the walker's typical swing peak A (the median of the MS
+                             candidates above swing_scale_min · ms_min_rate that reach half the
+                             largest) is lower, the HS valley prominence is multiplied by
+                             A / swing_ref_rate (slower, older walkers: docs/gyro.md §4.3); never
+                             raised. 0 = off */
+  double swing_scale_min; /* lowest such factor (0.5: HS prominence 10 deg/s); × ms_min_rate, the
+                             lowest MS threshold (25 deg/s) */
+  double ms_max_rel;      /* the MS threshold max(ms_min_rate, adaptive) stays below this fraction
+                             of A, but not below swing_scale_min · ms_min_rate (0.15: the first
+                             steps of the young walks swing at 0.31-0.8 A, and the adaptive
+                             threshold grows with the share of walking in the recording); 0 = no
+                             cap */
+  double hs_min_stance;   /* s: a HS valley found less than this before the next MS is that
+                             swing's pre-swing valley; the HS is then sought before it, the
+                             prominence scaled by this swing's peak / A (0.4 s: the shortest
+                             walking stance, ~0.35 s, plus TO -> MS); 0 = off */
+  double ms_min_stride_rel; /* of two MS of one leg closer than this fraction of the walker's
+                             typical MS-to-MS interval (of the swings that define A) the larger
+                             wins (0.7: a walking stride varies by a few %, gaitmap's turn steps
+                             come at 0.85 of it; the stance-phase bump of the synthetic walker's
+                             shank at 0.61); 0 = off */
 } gdEventSettings;
 
 /* Defaults (values and sources in the field comments above): shank sensors. */
