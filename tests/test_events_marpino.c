@@ -173,6 +173,17 @@ int main(void) {
       st = v == 2 ? gd_gait_analyze_acc(&r, &in, &acc, NULL) : gd_gait_analyze(&r, &in, NULL);
       GD_CHECK_MSG(st == GD_OK, "%s variant %d: %s", marpino_trials[tr], v, gd_status_str(st));
       if (st != GD_OK) continue;
+      /* the toe-off markers are points after the shank's pre-swing valley: with a thigh the
+       * detector's toe-off is the knee marker, so the valleys come from a run without it */
+      gdGaitResult rv;
+      gdGaitSettings gv = gd_gait_default_settings;
+      gv.to_knee = 0;
+      st = v == 0 ? gd_gait_analyze(&rv, &in, &gv) : GD_OK;
+      GD_CHECK_MSG(st == GD_OK, "%s without the knee toe-off: %s", marpino_trials[tr], gd_status_str(st));
+      if (st != GD_OK) {
+        gd_gait_free(&r);
+        continue;
+      }
       /* the strides are assembled from the events as returned (refined or not) */
       for (size_t j = 0; j < r.nst; j++) {
         int found = 0;
@@ -203,7 +214,11 @@ int main(void) {
         score(&to[v][0], &r, s, GD_EVENT_TO, R->to[0], R->nto, R->first_land, R->land, 0.3, mto);
         int foot = (int)tr * 2 + s;
         if (v <= 1) {
-          foot_markers(mk[v][s], &r, s, v, mto, R->nto);
+          /* the valley run's toe-offs, matched to the reference as the main run's are */
+          double vto[MAXREF];
+          stats dummy = {0};
+          if (v == 0) score(&dummy, &rv, s, GD_EVENT_TO, R->to[0], R->nto, R->first_land, R->land, 0.3, vto);
+          foot_markers(mk[v][s], v == 0 ? &rv : &r, s, v, v == 0 ? vto : mto, R->nto);
           for (int k = 0; k < R->nto; k++)
             for (int m = 0; m < TOM_N; m++)
               for (int q = 0; q < NTHR; q++) tom_add(&tom_st[v][m][q], foot, mk[v][s][k][m] - R->to[q][k]);
@@ -230,6 +245,7 @@ int main(void) {
         }
       }
       gd_gait_free(&r);
+      if (v == 0) gd_gait_free(&rv);
     }
     gd_table_free(t);
     gd_gait_recording_free(&rec);
@@ -332,6 +348,8 @@ int main(void) {
     for (int m = 0; m < TOM_N - (u == 1); m++)
       GD_CHECK_MSG(ts[u][m][0].n == to[u][0].n && ts[u][m][NTHR].n == to_vs_foot.n, "%s: %d", tom_name[m], ts[u][m][0].n);
   GD_CHECK(fabs(ts[1][TOM_VALLEY][0].bias - bias(&to[1][0])) < 1e-9 && fabs(ts[1][TOM_VALLEY][0].sd - sd(&to[1][0])) < 1e-9);
+  /* with a thigh the detector's toe-off is the knee marker (gdGaitSettings.to_knee) */
+  GD_CHECK(fabs(ts[0][TOM_KNEE][0].bias - bias(&to[0][0])) < 1e-9 && fabs(ts[0][TOM_KNEE][0].sd - sd(&to[0][0])) < 1e-9);
   /* thigh + shank, the knee's flexion-rate peak: near zero offset from the 30 % release and from the
    * foot IMU's toe-off, with a smaller SD than the valley's against both */
   const tomSummary *k30 = &ts[0][TOM_KNEE][3], *kf = &ts[0][TOM_KNEE][NTHR];

@@ -38,9 +38,9 @@ enum {
   TOM_RISE10, TOM_RISE30, TOM_STEEP, TOM_KNEE, TOM_N
 };
 static const char* const tom_name[TOM_N] = {
-    "valley (default)", "zero crossing", "25 % valley->zc", "50 % valley->zc", "75 % valley->zc",
+    "valley (no thigh)", "zero crossing", "25 % valley->zc", "50 % valley->zc", "75 % valley->zc",
     "50 % of depth", "75 % of depth", "10 % of rise", "30 % of rise", "steepest rise",
-    "knee flexion-rate peak"};
+    "knee peak (with thigh)"};
 
 /* first upward crossing of level by y in samples [a, b], fractional sample; NaN: none */
 static inline double tom_up(const double* y, size_t a, size_t b, double level) {

@@ -17,6 +17,7 @@ const gdGaitSettings gd_gait_default_settings = {
     .temporal = NULL,
     .hinge = 1,
     .hinge_max_samples = 6000,
+    .to_knee = 1,
 };
 
 void gd_gait_free(gdGaitResult* r) {
@@ -354,6 +355,39 @@ static gdStatus turns_and_temporal(gdGaitResult* r, const gaitRun* q, const gdTe
   return gd_temporal_compute(r->tp, r->st, r->nst, r->ev, r->nev);
 }
 
+/* with a thigh, toe-offs at the knee's flexion-rate peak (gd_events_refine_to_knee,
+ * docs/gyro.md §4.2) on every leg whose events come from its shank: each leg's
+ * run ev_legs[leg0, leg1) (its thigh signed), then r's sorted events again and
+ * each stride's toe-off (the leg's first toe-off after the stride's heel strike,
+ * as gd_events_strides took it: the move stays between the valley's 0.1 s
+ * before and the next mid-swing) */
+static gdStatus knee_toe_offs(gdGaitResult* r, gdEvent* ev_legs, const size_t leg0[2], const size_t leg1[2],
+                              const gdEventSettings* es) {
+  int moved = 0;
+  for (int side = 0; side < 2; side++) {
+    if (r->event_segment[side] != GD_SHANK || !r->w[side][GD_THIGH] || !r->w[side][GD_SHANK]) continue;
+    GD_TRY(gd_events_refine_to_knee(ev_legs + leg0[side], leg1[side] - leg0[side], side, r->w[side][GD_SHANK],
+                                    r->w[side][GD_THIGH], r->n, r->t0, r->rate_hz, es, NULL));
+    moved = 1;
+  }
+  if (!moved) return GD_OK;
+  gdEvent* ev = NULL;
+  GD_TRY(sort_events(&ev, ev_legs, r->nev, leg1[GD_LEFT]));
+  gdi_free(r->ev);
+  r->ev = ev;
+  for (int side = 0; side < 2; side++) {
+    const gdEvent* e = ev_legs + leg0[side];
+    size_t ne = leg1[side] - leg0[side], k = 0;
+    for (size_t j = 0; j < r->nst; j++) {
+      gdStride* S = &r->st[j];
+      if (S->side != side) continue;
+      while (k < ne && !(e[k].type == GD_EVENT_TO && e[k].time > S->hs_time)) k++;
+      if (k < ne && e[k].time < S->next_hs_time) S->to_time = e[k].time, S->to = e[k].index;
+    }
+  }
+  return GD_OK;
+}
+
 /* the still-window bias of the sensors of legs with a shank or a foot, and
  * the check that every input is finite, in one pass over each recording
  * (NaN and Inf survive a sum of x·0: Inf − Inf is NaN) */
@@ -543,6 +577,8 @@ gdStatus gdi_gait_analyze_src(gdGaitResult* r, const gdGaitInput* in, const gdiG
     if (r->sensor[side][GD_THIGH].present && r->w[side][GD_THIGH] && !in->axis_given)
       st = sign_thigh_by_stance(&r->sensor[side][GD_THIGH], r->w[side][GD_THIGH], n, rate, ev_legs + leg0[side],
                                 leg1[side] - leg0[side], ts->max_stride_time);
+  /* 5. with a thigh, the toe-offs at the knee's flexion-rate peak */
+  if (st == GD_OK && s->to_knee) st = knee_toe_offs(r, ev_legs, leg0, leg1, es_shank);
   if (st == GD_OK) st = turns_and_temporal(r, &q, ts);
   if (st != GD_OK) goto fail;
 

@@ -155,7 +155,7 @@ GD_API gdStatus gd_events_refine_hs_impact(gdEvent* ev, size_t nev, int side, co
                                            double t0, double rate_hz, double before_s, double after_s,
                                            size_t* n_refined);
 
-/* Optional: toe-offs timed by the knee's flexion rate, for a leg with a thigh and a shank sensor
+/* Toe-offs timed by the knee's flexion rate, for a leg with a thigh and a shank sensor
  * (docs/gyro.md §4.2). Each toe-off of `side` in ev[0..nev) (as gd_events_detect gives it: its
  * index is the shank's pre-swing valley) moves to the peak of the thigh rate minus the shank rate,
  * searched from GD_TO_KNEE_BEFORE_S before the valley to the shank rate's upward zero crossing
@@ -170,7 +170,8 @@ GD_API gdStatus gd_events_refine_hs_impact(gdEvent* ev, size_t nev, int side, co
  * GD_ERR_NOMEM. Measured (thigh + shank): on 19 real walks against the 30 % toe-pressure release,
  * bias / SD +5.4 / 22.5 ms (the valley −16.9 / 33.4 ms); against the foot IMU's toe-offs
  * −2.1 / 27.8 ms (valley −24.4 / 37.9); against force plates on marker-derived rates −15.2 / 19.7 ms
- * (valley −30.1 / 46.8). gd_gait_analyze does not call it. */
+ * (valley −30.1 / 46.8). gd_gait_analyze calls it for every leg with a thigh whose events come from
+ * its shank (gdGaitSettings.to_knee, gait.h). */
 #define GD_TO_KNEE_BEFORE_S 0.1 /* s: on force-plate data the valley comes up to 30 ms after the toe-off */
 
 GD_API gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, const double* w_shank,

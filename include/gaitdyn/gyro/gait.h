@@ -90,6 +90,9 @@ typedef struct gdGaitSettings {
   const gdTemporalSettings* temporal;
   int hinge;                /* 1: knee-hinge refinement when possible (default 1) */
   size_t hinge_max_samples; /* samples used by the hinge fit, spread over the recording (6000: 5 min at the 20 Hz of the fit) */
+  int to_knee;              /* 1: a leg with a thigh whose events come from its shank gets its toe-offs at the knee's
+                               flexion-rate peak (gd_events_refine_to_knee; default 1); 0: the shank's pre-swing
+                               valley, as without a thigh */
 } gdGaitSettings;
 
 GD_API extern const gdGaitSettings gd_gait_default_settings;

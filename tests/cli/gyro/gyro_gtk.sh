@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # real marker data (GTK treadmill subject 7): thigh and shank sagittal rates from the
 # RGTRO/RLEK/RLM markers (central differences, NaN where a marker is missing: short gaps
-# are interpolated); force-plate truth: HS 8.404 and 9.592 s, TO 7.986 and 9.173 s
+# are interpolated); force-plate truth: HS 8.404 and 9.592 s, TO 7.986 and 9.173 s (the toe-offs
+# at the knee's flexion-rate peak, 48 ms early; the shank valley alone was 81-87 ms early)
 [ -f "$DATA/gtk-leg2d-treadmill-subject7/rawdata.txt" ] || exit 77
 set -e
 awk 'BEGIN{FS="\t"} /^%/{next} {n++; t[n]=$1; for(c=2;c<=16;c++) v[c,n]=$c} END{
