@@ -130,12 +130,17 @@ static double median(double* x, size_t k) {
   return k % 2 ? x[k / 2] : 0.5 * (x[k / 2 - 1] + x[k / 2]);
 }
 
+/* MS-to-MS intervals of one leg longer than this are pauses, not strides (s; the strides'
+ * max_stride_time of gd_temporal_default_settings) */
+#define TYPICAL_STRIDE_MAX_S 2.5
+
 /* the walker's typical swing (docs/gyro.md §4.3) from the MS candidates above swing_scale_min ·
  * ms_min_rate that reach at least half the largest (small first and last steps and stray peaks do
- * not count): *A their median peak, *T the median interval between consecutive ones, in samples
- * (0 with fewer than two). 0 / 0 without candidates; GD_ERR_NOMEM. ms: scratch. */
-static gdStatus typical_swing(double* A, double* T, long* ms, const double* wl, size_t nl, const gdEventSettings* s,
-                              size_t min_gap, size_t drop_win) {
+ * not count): *A their median peak, *T the median interval between consecutive ones that are
+ * strides (at most max_iv samples), in samples (0 without such). 0 / 0 without candidates;
+ * GD_ERR_NOMEM. ms: scratch. */
+static gdStatus typical_swing(double* A, double* T, long* ms, const double* wl, size_t nl,
+                              const gdEventSettings* s, size_t min_gap, size_t drop_win, double max_iv) {
   *A = 0.0, *T = 0.0;
   size_t m = find_ms(ms, wl, nl, s->swing_scale_min * s->ms_min_rate, min_gap, drop_win, s->ms_min_drop);
   if (m == 0) return GD_OK;
@@ -149,7 +154,7 @@ static gdStatus typical_swing(double* A, double* T, long* ms, const double* wl, 
   for (size_t j = 0; j < m; j++) {
     if (wl[ms[j]] < 0.5 * top) continue;
     pk[k++] = wl[ms[j]];
-    if (last >= 0) iv[ni++] = (double)(ms[j] - last);
+    if (last >= 0 && (double)(ms[j] - last) <= max_iv) iv[ni++] = (double)(ms[j] - last);
     last = ms[j];
   }
   *A = median(pk, k), *T = median(iv, ni);
@@ -230,7 +235,8 @@ gdStatus gdi_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w
    * swing_scale_min · ms_min_rate; the HS valley prominence shrinks with A below swing_ref_rate */
   double scale = 1.0, A = 0.0, T = 0.0;
   if (s->swing_ref_rate > 0 || s->ms_max_rel > 0) {
-    st = typical_swing(&A, &T, ms, wl, nl, s, min_gap > 0 ? min_gap : 1, drop_win);
+    st = typical_swing(&A, &T, ms, wl, nl, s, min_gap > 0 ? min_gap : 1, drop_win,
+                       TYPICAL_STRIDE_MAX_S * rate_l);
     if (st != GD_OK) goto done;
   }
   /* one leg does not swing twice within a fraction of its stride: of two MS closer than
@@ -240,7 +246,8 @@ gdStatus gdi_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w
     min_gap = (size_t)lround(s->ms_min_stride_rel * T);
   if (s->swing_ref_rate > 0 && A > 0) scale = fmin(1.0, fmax(s->swing_scale_min, A / s->swing_ref_rate));
   double thr = fmax(adaptive, s->ms_min_rate);
-  if (s->ms_max_rel > 0 && A > 0) thr = fmax(s->swing_scale_min * s->ms_min_rate, fmin(thr, s->ms_max_rel * A));
+  if (s->ms_max_rel > 0 && A > 0)
+    thr = fmax(s->swing_scale_min * s->ms_min_rate, fmin(thr, s->ms_max_rel * A));
   size_t nms = find_ms(ms, wl, nl, thr, min_gap > 0 ? min_gap : 1, drop_win, s->ms_min_drop);
   if (nms == 0) {
     st = GD_ERR_NODATA;
