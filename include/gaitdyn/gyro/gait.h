@@ -30,8 +30,9 @@
  *     150 °/s and more; a leg standing after a landing sways and settles
  *     at under 50 °/s. Before a stride, the first step from standing
  *     swings the shank from vertical, far less than a walking swing, so
- *     the start side asks only for what the detector calls a swing
- *     (ms_min_rate, 50 °/s). docs/stride-length.md §9.1. Such a stride is
+ *     the start side asks only for a swing of 50 °/s (the detector's
+ *     ms_min_rate; its MS threshold may go down to 25 °/s for a slow
+ *     walker, events.h). docs/stride-length.md §9.1. Such a stride is
  *     no gait cycle: its length is computed, it is listed, and it is left
  *     out of the walking means (gaitdyn gyro / analyze).
  *
