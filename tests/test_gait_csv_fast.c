@@ -13,7 +13,8 @@
  * file-source analysis (gd_gait_read_analyze_csv, src/gyro/gait_stream.c)
  * against reading into memory and gd_gait_analyze on all those files: every
  * field of the result the same bit for bit where it takes the file (the 19
- * Marpino walks, the generated walks with standing), the reader's answer
+ * Marpino walks, the generated walks with standing, NaN runs across its
+ * chunks of rows included), the reader's answer
  * (errors included) where it leaves it. */
 #define _POSIX_C_SOURCE 200809L /* opendir */
 #include <dirent.h>
@@ -280,6 +281,18 @@ static void row_delim(FILE* f, size_t i, double t, const double* w, void* user) 
 }
 
 /* uneven time stamps (resampled) */
+/* a few NaN runs far apart: one across the file source's chunks of 4096 rows, one starting a chunk */
+static void row_gaps_few(FILE* f, size_t i, double t, const double* w, void* user) {
+  (void)user;
+  fprintf(f, "%.5f", t);
+  for (int k = 0; k < 7; k++) {
+    int gap = (k == 1 && i >= 6000 && i < 6004) || (k == 4 && i >= 12288 && i < 12292) ||
+              (k == 6 && i >= 4095 && i < 4097);
+    if (gap) fprintf(f, ",%s", k == 6 ? "" : "NaN");
+    else fprintf(f, ",%.4f", w[k]);
+  }
+  fprintf(f, ",31.5");
+}
 static void row_jitter(FILE* f, size_t i, double t, const double* w, void* user) {
   (void)user;
   fprintf(f, "%.5f", t + (i % 3 == 1 ? 0.0021 : 0.0));
@@ -321,10 +334,11 @@ static void test_generated(void) {
   compare(write_walk("fast_still_gaps.csv", WALK_HEADER, 6000, "\n", 1, row_gaps, NULL), NULL, NULL, 1, 1);
   compare(write_walk("fast_still_notime.csv", WALK_HEADER, 5000, "\n", 1, row_plain, NULL), NULL, &o, 1, 0);
   compare(write_walk("fast_still_tab.csv", hdr, 5000, "\n", 1, row_delim, &semi), NULL, NULL, 1, 0);
-  GD_CHECK_MSG(streams_taken - before == 6, "the file source took %d of the 6 walks with standing",
+  compare(write_walk("fast_still_gaps_few.csv", WALK_HEADER, 14000, "\n", 1, row_gaps_few, NULL), NULL, NULL, 1, 0);
+  GD_CHECK_MSG(streams_taken - before == 7, "the file source took %d of the 7 walks with standing",
                streams_taken - before);
   compare(write_walk("fast_still_jitter.csv", WALK_HEADER, 5000, "\n", 1, row_jitter, NULL), NULL, NULL, 1, 0);
-  GD_CHECK_MSG(streams_taken - before == 6, "the file source took a file to resample");
+  GD_CHECK_MSG(streams_taken - before == 7, "the file source took a file to resample");
   walk_still_s = 0.0;
   /* a quoted header name: the table reader's (the same recording) */
   compare(write_walk("fast_quoted.csv",

@@ -94,6 +94,8 @@ typedef struct stream {
   double* cooked[2][2][GD_NSEG]; /* [gyro/acc][side][seg]: CHUNK rows of 3 */
   size_t nc;              /* rows in cooked */
   int pass, failed;
+  gdiFcsvGroup fgrp[4 * GD_NSEG]; /* the sensors' arrays of a chunk (no map) */
+  int fslot[2][2][GD_NSEG]; /* [gyro/acc][side][seg]: its group in fgrp, -1: none */
   char why[160];           /* why the file is left to the reader */
   /* the recording's time base (pass 0) */
   size_t n;
@@ -158,12 +160,12 @@ static gdStatus window_push(stream* S, sensorAcc* A, const double* x) {
   return GD_OK;
 }
 
-static gdStatus pass1_rows(stream* S, size_t m) {
+static gdStatus pass1_rows(stream* S, double* x[2][2][GD_NSEG], size_t m) {
   for (size_t i = 0; i < m; i++, S->nout++) {
     for (int s = 0; s < 2; s++)
       for (int g = 0; g < GD_NSEG; g++) {
-        if (S->acc[s][g].on) GD_TRY(window_push(S, &S->acc[s][g], S->cooked[0][s][g] + 3 * i));
-        const double* f = S->cooked[1][s][g];
+        if (S->acc[s][g].on) GD_TRY(window_push(S, &S->acc[s][g], x[0][s][g] + 3 * i));
+        const double* f = x[1][s][g];
         if (f && S->have[s][g][3] && S->have[s][g][4] && S->have[s][g][5])
           S->gsum[s][g] += sqrt(f[3 * i] * f[3 * i] + f[3 * i + 1] * f[3 * i + 1] + f[3 * i + 2] * f[3 * i + 2]);
       }
@@ -221,25 +223,29 @@ static gdStatus turn_rows(stream* S, turnAcc* T, int side, const double* x, size
 }
 
 /* pass 2 (thighs 0: shanks and feet) or 3 (thighs, and the turns) */
-static gdStatus project_rows(stream* S, size_t m, int thighs) {
+static gdStatus project_rows(stream* S, double* x[2][GD_NSEG], size_t m, int thighs) {
   gdGaitResult* r = S->r;
   for (int s = 0; s < 2; s++)
     for (int g = 0; g < GD_NSEG; g++) {
       const gdGaitSensor* G = &r->sensor[s][g];
       if (r->w[s][g] && (g == GD_THIGH) == thighs)
-        gd_imu_project(r->w[s][g] + S->nout, S->cooked[0][s][g], m, G->axis.axis, G->bias);
+        gd_imu_project(r->w[s][g] + S->nout, x[s][g], m, G->axis.axis, G->bias);
     }
   for (int s = 0; s < 2 && thighs; s++)
-    if (S->turn[s].g >= 0) GD_TRY(turn_rows(S, &S->turn[s], s, S->cooked[0][s][S->turn[s].g], m));
+    if (S->turn[s].g >= 0) GD_TRY(turn_rows(S, &S->turn[s], s, x[s][S->turn[s].g], m));
   S->nout += m;
   return GD_OK;
+}
+
+/* rows [nout, nout + m) rebuilt, x[gyro/acc][side][seg] (3 per row), to the pass's step */
+static gdStatus consume(stream* S, double* x[2][2][GD_NSEG], size_t m) {
+  return S->pass == 1 ? pass1_rows(S, x, m) : project_rows(S, x[0], m, S->pass == 3);
 }
 
 static gdStatus flush_cooked(stream* S) {
   gdStatus st = GD_OK;
   if (!S->nc) return st;
-  if (S->pass == 1) st = pass1_rows(S, S->nc);
-  else st = project_rows(S, S->nc, S->pass == 3);
+  st = consume(S, S->cooked, S->nc);
   S->nc = 0;
   return st;
 }
@@ -311,7 +317,8 @@ static gdStatus row_in(stream* S, const double* raw) {
     if (S->run[c] >= 0) fill_run(S, c, j, v[c], 0);
     S->last[c] = v[c];
   }
-  return j >= S->maxgap ? release(S, j - S->maxgap) : GD_OK;
+  /* row j − maxgap is final (a run is at most maxgap long), unless released already (sensor_sink) */
+  return j >= S->maxgap && j - S->maxgap == S->nout + S->nc ? release(S, j - S->maxgap) : GD_OK;
 }
 
 /* the end of the file: pending runs held at the last value, the rows released */
@@ -321,7 +328,7 @@ static gdStatus rows_end(stream* S) {
       if (S->run[c] == 0) return unsupported(S, "a channel of NaN only"); /* a channel of NaN only */
       fill_run(S, c, S->nin, 0.0, 1);
     }
-  for (size_t q = S->nin > S->maxgap ? S->nin - S->maxgap : 0; q < S->nin; q++) GD_TRY(release(S, q));
+  for (size_t q = S->nout + S->nc; q < S->nin; q++) GD_TRY(release(S, q));
   return flush_cooked(S);
 }
 
@@ -329,6 +336,60 @@ static gdStatus sink(void* user, size_t m) {
   stream* S = user;
   for (size_t i = 0; i < m; i++) GD_TRY(row_in(S, S->grp.v + i * S->ncols));
   return GD_OK;
+}
+
+/* a chunk parsed into the sensors' arrays (no map): without a NaN and with no
+ * NaN run pending, its rows are final as read, and are scaled (and, in pass
+ * 1, checked) in place and handed on; else row by row through the delay line */
+static gdStatus sensor_sink(void* user, size_t m) {
+  stream* S = user;
+  double* x[2][2][GD_NSEG];
+  for (int a = 0; a < 2; a++)
+    for (int s = 0; s < 2; s++)
+      for (int g = 0; g < GD_NSEG; g++) x[a][s][g] = S->fslot[a][s][g] >= 0 ? S->fgrp[S->fslot[a][s][g]].v : NULL;
+  int pending = 0, nan = 0;
+  for (size_t c = 0; c < S->ng; c++) {
+    const gdiGaitCol* g = &S->gc[c];
+    if (!S->use[c]) continue;
+    pending |= S->run[c] >= 0;
+    const double* v = x[g->acc][g->side][g->seg] + g->axis;
+    for (size_t i = 0; i < m && !nan; i++) nan = isnan(v[3 * i]);
+  }
+  if (!pending) { /* the rows in the delay line are final */
+    for (size_t q = S->nout + S->nc; q < S->nin; q++) GD_TRY(release(S, q));
+    GD_TRY(flush_cooked(S));
+  }
+  if (pending || nan) {
+    double raw[NCH];
+    for (size_t i = 0; i < m; i++) {
+      for (size_t c = 0; c < S->ng; c++)
+        if (S->use[c]) raw[c] = x[S->gc[c].acc][S->gc[c].side][S->gc[c].seg][3 * i + (size_t)S->gc[c].axis];
+      GD_TRY(row_in(S, raw));
+    }
+    return GD_OK;
+  }
+  for (int a = 0; a < 2; a++)
+    for (int s = 0; s < 2; s++)
+      for (int g = 0; g < GD_NSEG; g++)
+        for (int k = 0; k < 3 && x[a][s][g]; k++)
+          if (!S->have[s][g][3 * a + k])
+            for (size_t i = 0; i < m; i++) x[a][s][g][3 * i + (size_t)k] = 0.0;
+  for (size_t c = 0; c < S->ng; c++) {
+    const gdiGaitCol* g = &S->gc[c];
+    if (!S->use[c]) continue;
+    double* v = x[g->acc][g->side][g->seg] + g->axis;
+    const double f = g->factor, lim = g->acc ? GD_GAIT_MAX_ACC : GD_GAIT_MAX_RATE;
+    S->last[c] = v[3 * (m - 1)];
+    int bad = 0;
+    for (size_t i = 0; i < m; i++) {
+      double y = v[3 * i] * f;
+      bad |= !isfinite(v[3 * i]) || fabs(y) > lim;
+      v[3 * i] = y;
+    }
+    if (bad && S->pass == 1) return unsupported(S, "a value out of range or not finite");
+  }
+  S->nin += m;
+  return consume(S, x, m);
 }
 
 /* one reading of the file through the steps of S->pass */
@@ -354,9 +415,24 @@ static gdStatus read_pass(stream* S, int pass, double share) {
   S->fc.progress_lo = S->progress_base, S->fc.progress_hi = S->progress_base + share;
   S->progress_base += share;
   S->grp = (gdiFcsvGroup){S->ncols, NULL};
-  size_t rows = 0;
-  gdStatus st = gdi_fcsv_stream(&S->fc, S->dst, S->off, &S->grp, 1, CHUNK, sink, S, &rows, S->o.progress,
-                                S->o.progress_user);
+  size_t rows = 0, ng = 0;
+  /* without a map, the rows are parsed straight into the sensors' arrays (sensor_sink) */
+  for (int a = 0; a < 2; a++)
+    for (int s = 0; s < 2; s++)
+      for (int g = 0; g < GD_NSEG; g++) S->fslot[a][s][g] = -1;
+  size_t off[1024];
+  memcpy(off, S->off, S->fc.hdr->ncols * sizeof *off);
+  for (size_t c = 0; c < S->ng && !S->map; c++) {
+    const gdiGaitCol* g = &S->gc[c];
+    if (!S->use[c]) continue;
+    int* slot = &S->fslot[g->acc][g->side][g->seg];
+    if (*slot < 0) *slot = (int)ng, S->fgrp[ng++] = (gdiFcsvGroup){3, NULL};
+    S->dst[g->col] = *slot, off[g->col] = (size_t)g->axis;
+  }
+  gdStatus st = S->map ? gdi_fcsv_stream(&S->fc, S->dst, S->off, &S->grp, 1, CHUNK, sink, S, &rows, S->o.progress,
+                                         S->o.progress_user)
+                       : gdi_fcsv_stream(&S->fc, S->dst, off, S->fgrp, ng, CHUNK, sensor_sink, S, &rows, S->o.progress,
+                                         S->o.progress_user);
   if (st == GD_OK) st = rows_end(S);
   if (st == GD_OK && (rows != S->n || S->nout != S->n)) st = unsupported(S, "the file changed between its readings");
   return st;
@@ -498,16 +574,18 @@ static gdStatus time_base(stream* S) {
       if (S->map) tv[i] *= S->map->time_to_s;
       if (!isfinite(tv[i]) || (i > 0 && !(tv[i] > tv[i - 1]))) st = unsupported(S, "time not increasing");
     }
-    S->rate_est = st == GD_OK ? gd_imu_rate_from_time(tv, n) : NAN;
-    if (st == GD_OK && !(S->rate_est > 0)) st = GD_ERR_NOMEM; /* times increase strictly: only its scratch can fail */
+    /* the intervals in place (the checks below take their largest values: any order) */
+    S->t0 = tv[0];
+    for (size_t i = 0; i + 1 < n; i++) tv[i] = tv[i + 1] - tv[i];
+    S->rate_est = st == GD_OK ? gdi_imu_rate_from_steps(tv, n - 1) : NAN;
+    if (st == GD_OK && !(S->rate_est > 0)) st = unsupported(S, "no rate from the time stamps");
     double maxgap = (double)gdi_gait_gap_samples(S->o.max_gap_s, S->rate_est, n), rg = isfinite(rate) ? rate : S->rate_est;
     for (size_t i = 0; i + 1 < n && st == GD_OK; i++)
-      if ((tv[i + 1] - tv[i]) * rg - 1.0 > maxgap + 0.5) st = unsupported(S, "a time jump");
+      if (tv[i] * rg - 1.0 > maxgap + 0.5) st = unsupported(S, "a time jump");
     if (!isfinite(rate)) rate = S->rate_est;
     double dt = 1.0 / rate, worst = 0;
-    for (size_t i = 0; i + 1 < n && st == GD_OK; i++) worst = fmax(worst, fabs(tv[i + 1] - tv[i] - dt));
+    for (size_t i = 0; i + 1 < n && st == GD_OK; i++) worst = fmax(worst, fabs(tv[i] - dt));
     if (st == GD_OK && worst > 0.01 * dt) st = unsupported(S, "uneven time stamps (resampled)");
-    if (st == GD_OK) S->t0 = tv[0];
   } else {
     S->rate_est = rate;
   }

@@ -95,14 +95,19 @@ static double median_inplace(double* a, size_t n) {
   return 0.5 * (lo + hi);
 }
 
+double gdi_imu_rate_from_steps(double* d, size_t m) {
+  double med = median_inplace(d, m);
+  return med > 0 ? 1.0 / med : NAN;
+}
+
 double gd_imu_rate_from_time(const double* t, size_t n) {
   if (!t || n < 2) return NAN;
   double* d = gdi_malloc((n - 1) * sizeof *d);
   if (!d) return NAN;
   for (size_t i = 0; i + 1 < n; i++) d[i] = t[i + 1] - t[i];
-  double med = median_inplace(d, n - 1);
+  double rate = gdi_imu_rate_from_steps(d, n - 1);
   gdi_free(d);
-  return med > 0 ? 1.0 / med : NAN;
+  return rate;
 }
 
 gdStatus gd_imu_resample(double** y, size_t* n_out, const double* t, const double* x, size_t n,

@@ -24,4 +24,7 @@ int gdi_imu_window_still(double mean[3], double* fin, const double* xyz, size_t 
 gdStatus gdi_imu_still_finish(unsigned char* mark, size_t nw, const double* means, size_t nstill, double bias[3],
                               const gdImuSettings* s);
 
+/* gd_imu_rate_from_time from the intervals d[m] (m >= 1, reordered): 1 / their median, NaN when not > 0 */
+double gdi_imu_rate_from_steps(double* d, size_t m);
+
 #endif /* GAITDYN_IMU_INTERNAL_H */
