@@ -477,6 +477,33 @@ static double knee_peak(const double* ws, const double* wt, size_t ito, size_t e
   return (double)ik + frac;
 }
 
+/* the last sample a toe-off's search may reach: before this swing's mid-swing (the next MS of
+ * the leg in ev after e), within GD_TO_KNEE_AFTER_S, and inside the recording */
+static size_t knee_search_end(const gdEvent* ev, size_t nev, size_t e, int side, size_t n, double rate_hz) {
+  size_t end = n - 2, cap = (size_t)ev[e].index + (size_t)lround(GD_TO_KNEE_AFTER_S * rate_hz);
+  if (cap < end) end = cap;
+  for (size_t j = e + 1; j < nev; j++)
+    if (ev[j].side == side && ev[j].type == GD_EVENT_MS) {
+      if (ev[j].index > ev[e].index && (size_t)ev[j].index < end) end = (size_t)ev[j].index;
+      break;
+    }
+  return end;
+}
+
+/* the rates of samples [lo, hi) low-passed as the detector sees the shank (s->ev_lowpass_hz; as
+ * given when 0) into ws, wt */
+static gdStatus knee_window(double* ws, double* wt, const double* w_shank, const double* w_thigh, size_t lo,
+                            size_t hi, double rate_hz, const gdEventSettings* s) {
+  size_t m = hi - lo;
+  if (s->ev_lowpass_hz > 0 && s->ev_lowpass_hz < 0.45 * rate_hz) {
+    GD_TRY(gd_filter_zerolag(ws, w_shank + lo, m, GD_LOWPASS, 2, s->ev_lowpass_hz, rate_hz));
+    return gd_filter_zerolag(wt, w_thigh + lo, m, GD_LOWPASS, 2, s->ev_lowpass_hz, rate_hz);
+  }
+  memcpy(ws, w_shank + lo, m * sizeof *ws);
+  memcpy(wt, w_thigh + lo, m * sizeof *wt);
+  return GD_OK;
+}
+
 gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, const double* w_shank,
                                   const double* w_thigh, size_t n, double t0, double rate_hz,
                                   const gdEventSettings* s, size_t* n_refined) {
@@ -485,28 +512,31 @@ gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, const doubl
   if (!s) s = &gd_events_default_settings;
   for (size_t i = 0; i < n; i++)
     if (!isfinite(w_shank[i]) || !isfinite(w_thigh[i])) return GD_ERR_NONFINITE;
-  double* ws = gdi_malloc(2 * n * sizeof *ws);
-  if (!ws) return GD_ERR_NOMEM;
-  double* wt = ws + n;
-  gdStatus st = GD_OK;
-  if (s->ev_lowpass_hz > 0 && s->ev_lowpass_hz < 0.45 * rate_hz) { /* as the detector sees the shank */
-    st = gd_filter_zerolag(ws, w_shank, n, GD_LOWPASS, 2, s->ev_lowpass_hz, rate_hz);
-    if (st == GD_OK) st = gd_filter_zerolag(wt, w_thigh, n, GD_LOWPASS, 2, s->ev_lowpass_hz, rate_hz);
-  } else {
-    memcpy(ws, w_shank, n * sizeof *ws);
-    memcpy(wt, w_thigh, n * sizeof *wt);
-  }
+  /* each toe-off's rates are filtered over its search window and GD_TO_KNEE_MARGIN_S either
+   * side, where the zero-lag filter's end transients have died out: scratch of two windows,
+   * not of the recording (a day at 100 Hz would need 138 MB) */
   size_t before = (size_t)lround(GD_TO_KNEE_BEFORE_S * rate_hz);
+  size_t margin = (size_t)lround(GD_TO_KNEE_MARGIN_S * rate_hz) + 8, wmax = 0;
+  for (size_t e = 0; e < nev; e++) {
+    if (ev[e].side != side || ev[e].type != GD_EVENT_TO || ev[e].index < 1 || ev[e].index > (long)n - 3) continue;
+    size_t i = (size_t)ev[e].index, end = knee_search_end(ev, nev, e, side, n, rate_hz);
+    size_t lo = i > before + margin ? i - before - margin : 0, hi = end + 2 + margin < n ? end + 2 + margin : n;
+    if (hi - lo > wmax) wmax = hi - lo;
+  }
+  if (wmax == 0) return GD_OK;
+  double* ws = gdi_malloc(2 * wmax * sizeof *ws);
+  if (!ws) return GD_ERR_NOMEM;
+  double* wt = ws + wmax;
+  gdStatus st = GD_OK;
   for (size_t e = 0; e < nev && st == GD_OK; e++) {
     if (ev[e].side != side || ev[e].type != GD_EVENT_TO || ev[e].index < 1 || ev[e].index > (long)n - 3) continue;
-    size_t end = n - 2; /* the zero crossing comes before this swing's mid-swing */
-    for (size_t j = e + 1; j < nev; j++)
-      if (ev[j].side == side && ev[j].type == GD_EVENT_MS) {
-        if (ev[j].index > ev[e].index && (size_t)ev[j].index < end) end = (size_t)ev[j].index;
-        break;
-      }
-    double k = knee_peak(ws, wt, (size_t)ev[e].index, end, before);
+    size_t i = (size_t)ev[e].index, end = knee_search_end(ev, nev, e, side, n, rate_hz);
+    size_t lo = i > before + margin ? i - before - margin : 0, hi = end + 2 + margin < n ? end + 2 + margin : n;
+    st = knee_window(ws, wt, w_shank, w_thigh, lo, hi, rate_hz, s);
+    if (st != GD_OK) break;
+    double k = knee_peak(ws, wt, i - lo, end - lo, before);
     if (isnan(k)) continue;
+    k += (double)lo;
     ev[e].time = t0 + k / rate_hz;
     ev[e].index = lround(k);
     if (n_refined) (*n_refined)++;

@@ -159,12 +159,14 @@ GD_API gdStatus gd_events_refine_hs_impact(gdEvent* ev, size_t nev, int side, co
  * (docs/gyro.md §4.2). Each toe-off of `side` in ev[0..nev) (as gd_events_detect gives it: its
  * index is the shank's pre-swing valley) moves to the peak of the thigh rate minus the shank rate,
  * searched from GD_TO_KNEE_BEFORE_S before the valley to the shank rate's upward zero crossing
- * after it (before this swing's MS in ev); sub-sample by a parabola. In pre-swing the push-off of
- * the still-loaded foot drives the knee into flexion; once the toe leaves, nothing drives it and the
- * flexion slows, so the flexion rate peaks at toe-off. w_shank, w_thigh: the two sagittal rates,
+ * after it (before this swing's MS in ev, within GD_TO_KNEE_AFTER_S); sub-sample by a parabola.
+ * In pre-swing the push-off of the still-loaded foot drives the knee into flexion; once the toe
+ * leaves, nothing drives it and the flexion slows, so the flexion rate peaks at toe-off. w_shank, w_thigh: the two sagittal rates,
  * rad/s, forward swing positive (the knee flexes when the shank turns back relative to the thigh),
  * n samples at rate_hz from t0, both low-passed as the detector does (s->ev_lowpass_hz; 0: used as
- * given; s NULL: defaults). Toe-offs with no zero crossing before their MS are left. The events are
+ * given; s NULL: defaults), each over its search window and GD_TO_KNEE_MARGIN_S either side (the
+ * scratch is two such windows, not the recording). Toe-offs with no zero crossing before their MS
+ * are left. The events are
  * re-sorted (gd_events_sort); assemble strides afterwards. *n_refined (nullable): toe-offs moved.
  * Errors: GD_ERR_ARG (NULL, n < 8, rate not positive), GD_ERR_NONFINITE (NaN in a rate),
  * GD_ERR_NOMEM. Measured (thigh + shank): on 19 real walks against the 30 % toe-pressure release,
@@ -173,6 +175,8 @@ GD_API gdStatus gd_events_refine_hs_impact(gdEvent* ev, size_t nev, int side, co
  * (valley −30.1 / 46.8). gd_gait_analyze calls it for every leg with a thigh whose events come from
  * its shank (gdGaitSettings.to_knee, gait.h). */
 #define GD_TO_KNEE_BEFORE_S 0.1 /* s: on force-plate data the valley comes up to 30 ms after the toe-off */
+#define GD_TO_KNEE_AFTER_S 2.0  /* s: the zero crossing is sought at most this long after the valley */
+#define GD_TO_KNEE_MARGIN_S 1.0 /* s: each search window is filtered with this much either side */
 
 GD_API gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, const double* w_shank,
                                          const double* w_thigh, size_t n, double t0, double rate_hz,
