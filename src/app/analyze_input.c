@@ -112,6 +112,13 @@ static gdStatus angle_column(gdTable* t, const char* const* names, long* col, co
                   t->col[*col].name);
 }
 
+/* the thigh and shank angle arrays of one leg, n samples each (freed with the input) */
+static gdStatus leg_angles(gdiLegInput* in, int side, size_t n) {
+  in->qt[side] = gdi_malloc(n * sizeof(double));
+  in->qs[side] = gdi_malloc(n * sizeof(double));
+  return in->qt[side] && in->qs[side] ? GD_OK : GD_ERR_NOMEM;
+}
+
 /* kinematics of a CSV file: [left_|right_]thigh_angle + shank_angle, or
  * hip_flexion + knee_flexion (optional pelvis_tilt), units in the names */
 static gdStatus read_csv_kinematics(gdiLegInput* in, const char* path, char* err, size_t err_sz) {
@@ -149,12 +156,8 @@ static gdStatus read_csv_kinematics(gdiLegInput* in, const char* path, char* err
     const size_t cols[2] = {(size_t)(seg ? ct : ch), (size_t)(seg ? cs : ck)};
     st = gd_table_check_finite(t, cols, 2, err, err_sz);
     if (st != GD_OK) break;
-    in->qt[side] = gdi_malloc(n * sizeof(double));
-    in->qs[side] = gdi_malloc(n * sizeof(double));
-    if (!in->qt[side] || !in->qs[side]) {
-      st = GD_ERR_NOMEM;
-      break;
-    }
+    st = leg_angles(in, side, n);
+    if (st != GD_OK) break;
     for (size_t i = 0; i < n; i++) {
       if (seg) {
         in->qt[side][i] = t->col[ct].v[i];
@@ -204,12 +207,8 @@ static gdStatus read_mot_kinematics(gdiLegInput* in, const char* path, char* err
     st = gd_table_check_finite(t, used, 3, err, err_sz);
     if (st != GD_OK) break;
     size_t n = t->nrows;
-    in->qt[side] = gdi_malloc(n * sizeof(double));
-    in->qs[side] = gdi_malloc(n * sizeof(double));
-    if (!in->qt[side] || !in->qs[side]) {
-      st = GD_ERR_NOMEM;
-      break;
-    }
+    st = leg_angles(in, side, n);
+    if (st != GD_OK) break;
     for (size_t i = 0; i < n; i++) {
       double q[2];
       gd_kinematics_from_opensim(q, pc >= 0 ? k * t->col[pc].v[i] : 0.0, k * t->col[hc].v[i], k * t->col[kc].v[i]);
