@@ -431,7 +431,7 @@ int gd_cmd_gyro(int argc, char** argv) {
   st = analysed ? done : gd_gait_analyze_acc(&r, gi, hs_impact ? &acc : NULL, NULL);
   if (st == GD_ERR_NODATA) {
     fprintf(stderr,
-            "%s: %s: no walking found: no mid-swing peak of the shank or foot rate above 50 deg/s "
+            "%s: %s: no walking found: no mid-swing peak of the shank or foot rate above 25 deg/s "
             "(standing still, or the sensor is not on the shank or foot?)\n",
             CMD, in);
     goto done;

@@ -316,7 +316,7 @@ static gdStatus gyro_analyze(gdGaitResult* r, const gdGaitRecording* rec, const 
   gdStatus st = done ? *done : gd_gait_analyze_acc(r, &rec->in, acc, NULL); /* done: already run */
   if (st == GD_ERR_NODATA)
     return gdi_errf(err, err_sz, st,
-                    "%s: no walking found: no mid-swing peak of the shank or foot rate above 50 deg/s (standing "
+                    "%s: no walking found: no mid-swing peak of the shank or foot rate above 25 deg/s (standing "
                     "still, or the sensor is not on the shank or foot?)", path);
   if (st != GD_OK) return gdi_errf(err, err_sz, st, "%s: gait analysis failed: %s", path, gd_status_str(st));
   if (r->nst == 0)
