@@ -3,7 +3,6 @@
  * shank gyroscopes (CSV or OpenSim .sto in; strides, events and a summary out). A thin
  * client of gait.h (reading the recording, pipeline), spatial.h (stride
  * length) and io.h (atomic output). */
-#include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,7 +10,9 @@
 
 #include "args.h"
 #include "cli.h"
+#include "gaitdyn/app/gait_summary.h"
 #include "gaitdyn/gyro/events.h"
+#include "gaitdyn/gyro/gait_params.h"
 #include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/gyro/gait_acc.h"
 #include "gaitdyn/gyro/gait_map.h"
@@ -108,47 +109,6 @@ static void help(FILE* f) {
 /* ------------------------------------------------------------------------ */
 /* outputs */
 
-static double pick(const gdTemporal* t, int which) {
-  switch (which) {
-    case 0: return t->stride_time;
-    case 1: return t->stance;
-    case 2: return t->swing;
-    case 3: return t->stance_pct;
-    case 4: return t->swing_pct;
-    case 5: return t->cadence;
-    case 6: return t->step_time;
-    case 7: return t->double_support;
-    case 8: return t->double_support_pct;
-  }
-  return NAN;
-}
-
-static const char* param_name[] = {"stride_time_s", "stance_s", "swing_s", "stance_pct",
-                                   "swing_pct", "cadence_steps_min", "step_time_s",
-                                   "double_support_s", "double_support_pct", "stride_length_m",
-                                   "velocity_m_s"};
-#define NPARAM 11
-
-/* value of parameter p for stride j */
-static double param_value(const gdGaitResult* r, const gdSpatial* sp, size_t j, int p) {
-  if (p < 9) return pick(&r->tp[j], p);
-  if (!sp) return NAN;
-  return p == 9 ? sp[j].stride_length : sp[j].velocity;
-}
-
-/* statistics of one parameter over one side's walking strides (no turn, not terminal) */
-static gdStat side_stat(const gdGaitResult* r, const gdSpatial* sp, int p, int side) {
-  double* v = malloc((r->nst + 1) * sizeof *v);
-  size_t m = 0;
-  if (!v) return (gdStat){NAN, NAN, NAN, 0};
-  for (size_t j = 0; j < r->nst; j++)
-    if (r->st[j].side == side && !(r->st[j].flags & (GD_STRIDE_TURN | GD_STRIDE_TERMINAL)))
-      v[m++] = param_value(r, sp, j, p);
-  gdStat s = gd_temporal_stat(v, m, sizeof *v);
-  free(v);
-  return s;
-}
-
 static int write_strides(const char* path, const gdGaitResult* r, const gdSpatial* sp) {
   char err[512];
   gdAtomicFile* a = NULL;
@@ -197,76 +157,6 @@ static int write_events(const char* path, const gdGaitResult* r) {
   return 0;
 }
 
-static cJSON* vec3(const double v[3]) {
-  cJSON* a = cJSON_CreateArray();
-  for (int k = 0; k < 3; k++) cJSON_AddItemToArray(a, cJSON_CreateNumber(v[k]));
-  return a;
-}
-
-static cJSON* num_or_null(double v) { return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull(); }
-
-static cJSON* summary_json(const char* in, const char* in_note, const gdGaitResult* r, const gdSpatial* sp,
-                           const char* sl_note, int resampled) {
-  cJSON* root = cJSON_CreateObject();
-  cJSON_AddStringToObject(root, "input", in);
-  if (in_note && in_note[0]) cJSON_AddStringToObject(root, "input_note", in_note);
-  cJSON_AddNumberToObject(root, "rate_hz", r->rate_hz);
-  cJSON_AddBoolToObject(root, "resampled", resampled);
-  cJSON_AddNumberToObject(root, "duration_s", (double)r->n / r->rate_hz);
-  cJSON_AddNumberToObject(root, "still_s", r->still_s);
-  cJSON* sens = cJSON_AddArrayToObject(root, "sensors");
-  for (int s = 0; s < 2; s++)
-    for (int g = 0; g < GD_NSEG; g++) {
-      const gdGaitSensor* S = &r->sensor[s][g];
-      if (!S->present || !r->w[s][g]) continue;
-      cJSON* o = cJSON_CreateObject();
-      char nm[32];
-      snprintf(nm, sizeof nm, "%s_%s", side_name[s], seg_name[g]);
-      cJSON_AddStringToObject(o, "sensor", nm);
-      cJSON_AddItemToObject(o, "axis", vec3(S->axis.axis));
-      cJSON_AddStringToObject(o, "axis_method", gd_imu_axis_method_str(S->axis.method));
-      cJSON_AddItemToObject(o, S->axis.method == GD_AXIS_HINGE ? "hinge_rms_rad_s" : "explained_variance",
-                            num_or_null(S->axis.explained));
-      cJSON_AddStringToObject(o, "sign_method", gd_imu_sign_method_str(S->axis.sign_method));
-      cJSON_AddItemToObject(o, "bias_rad_s", vec3(S->bias));
-      cJSON_AddStringToObject(o, "bias_method", gd_imu_bias_method_str(S->bias_method));
-      cJSON_AddItemToArray(sens, o);
-    }
-  cJSON* ev = cJSON_AddObjectToObject(root, "events");
-  for (int s = 0; s < 2; s++) {
-    int c[3] = {0, 0, 0};
-    for (size_t j = 0; j < r->nev; j++)
-      if (r->ev[j].side == s) c[r->ev[j].type]++;
-    if (!c[0] && !c[1] && !c[2]) continue;
-    cJSON* o = cJSON_AddObjectToObject(ev, side_name[s]);
-    for (int t = 0; t < 3; t++) cJSON_AddNumberToObject(o, gd_events_type_str((gdEventType)t), c[t]);
-    if (r->event_segment[s]) cJSON_AddStringToObject(o, "sensor", seg_name[r->event_segment[s]]);
-  }
-  cJSON_AddNumberToObject(root, "strides", (double)r->nst);
-  cJSON_AddNumberToObject(root, "bouts", r->nbout);
-  cJSON_AddNumberToObject(root, "turn_strides", (double)r->n_turn);
-  cJSON_AddNumberToObject(root, "terminal_strides", (double)r->n_terminal);
-  if (sl_note) cJSON_AddStringToObject(root, "stride_length_note", sl_note);
-  cJSON* par = cJSON_AddObjectToObject(root, "parameters");
-  for (int p = 0; p < NPARAM; p++) {
-    cJSON* o = cJSON_AddObjectToObject(par, param_name[p]);
-    double mean[2] = {NAN, NAN};
-    for (int s = 0; s < 2; s++) {
-      gdStat st = side_stat(r, sp, p, s);
-      if (st.n == 0) continue;
-      cJSON* q = cJSON_AddObjectToObject(o, side_name[s]);
-      cJSON_AddItemToObject(q, "mean", num_or_null(st.mean));
-      cJSON_AddItemToObject(q, "sd", num_or_null(st.sd));
-      cJSON_AddItemToObject(q, "cv_pct", num_or_null(st.cv));
-      cJSON_AddNumberToObject(q, "n", (double)st.n);
-      mean[s] = st.mean;
-    }
-    double asym = gd_temporal_asymmetry(mean[0], mean[1]);
-    if (isfinite(asym)) cJSON_AddNumberToObject(o, "asymmetry_pct", asym);
-  }
-  return root;
-}
-
 static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char* sl_note) {
   printf("sensors:\n");
   for (int s = 0; s < 2; s++)
@@ -285,17 +175,17 @@ static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char
          r->n_turn, r->n_terminal, r->still_s);
   if (sl_note) printf("stride length: %s\n", sl_note);
   printf("%-20s %-6s %10s %10s %8s %5s\n", "parameter", "side", "mean", "SD", "CV_%", "n");
-  for (int p = 0; p < NPARAM; p++) {
+  for (int p = 0; p < GD_GAIT_NPARAM; p++) {
     double mean[2] = {NAN, NAN};
     for (int s = 0; s < 2; s++) {
-      gdStat st = side_stat(r, sp, p, s);
-      if (st.n == 0) continue;
+      gdStat st;
+      if (gd_gait_param_stat(&st, r, sp, p, s) != GD_OK || st.n == 0) continue;
       mean[s] = st.mean;
-      printf("%-20s %-6s %10.4f %10.4f %8.2f %5zu\n", param_name[p], side_name[s], st.mean, st.sd,
+      printf("%-20s %-6s %10.4f %10.4f %8.2f %5zu\n", gd_gait_param_name(p), side_name[s], st.mean, st.sd,
              st.cv, st.n);
     }
     double asym = gd_temporal_asymmetry(mean[0], mean[1]);
-    if (isfinite(asym)) printf("%-20s %-6s %10.2f %%\n", param_name[p], "asym", asym);
+    if (isfinite(asym)) printf("%-20s %-6s %10.2f %%\n", gd_gait_param_name(p), "asym", asym);
   }
 }
 
@@ -497,20 +387,10 @@ int gd_cmd_gyro(int argc, char** argv) {
   /* outputs: strides, events, JSON, summary */
   if (write_strides(out, &r, sp)) goto done;
   if (evout && write_events(evout, &r)) goto done;
-  if (jsout) {
-    cJSON* js = summary_json(in, rec.note, &r, sp, sl_note, resampled);
-    char* txt = js ? cJSON_Print(js) : NULL;
-    gdAtomicFile* a = NULL;
-    int ok = txt && gd_atomic_open(&a, jsout, err, sizeof err) == GD_OK;
-    if (ok) {
-      fputs(txt, gd_atomic_stream(a));
-      fputc('\n', gd_atomic_stream(a));
-      ok = gd_atomic_commit(a, err, sizeof err) == GD_OK;
-    }
-    if (!ok) fprintf(stderr, "%s: %s\n", CMD, txt ? err : "out of memory");
-    free(txt);
-    cJSON_Delete(js);
-    if (!ok) goto done;
+  err[0] = 0;
+  if (jsout && gd_gait_summary_write(jsout, in, rec.note, &r, sp, sl_note, resampled, err, sizeof err) != GD_OK) {
+    fprintf(stderr, "%s: %s\n", CMD, err[0] ? err : "out of memory");
+    goto done;
   }
   if (impact_legs)
     printf("heel strikes: refined by the shank accelerometer's impact (%s)\n",

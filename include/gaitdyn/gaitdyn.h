@@ -60,6 +60,7 @@
 #include "gaitdyn/gyro/xsens.h"         /* Xsens MT Manager exports, one file per sensor */
 #include "gaitdyn/gyro/gait.h"          /* the whole gyroscope pipeline of a recording */
 #include "gaitdyn/gyro/gait_acc.h"      /* accelerometers of a recording for the heel-strike impact */
+#include "gaitdyn/gyro/gait_params.h"   /* stride parameters by number, per-side statistics */
 #include "gaitdyn/gyro/spatial.h"       /* stride length and velocity from thigh and shank */
 #include "gaitdyn/gyro/zupt.h"          /* stride length from a foot IMU (zero-velocity updates) */
 #include "gaitdyn/gyro/anchor.h"        /* absolute segment angles from an accelerometer */
@@ -82,6 +83,7 @@
  * libgaitdyn-report and include them yourself.
  *   gaitdyn/app/analyze.h   the main job: everything an input supports
  *   gaitdyn/app/report.h    reports of a results directory
+ *   gaitdyn/app/gait_summary.h  the JSON summary of a gyroscope analysis
  *   gaitdyn/app/plot.h      figures through PLplot */
 
 #endif /* GAITDYN_GAITDYN_H */

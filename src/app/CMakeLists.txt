@@ -7,6 +7,7 @@ gd_layer(app SOURCES
   analyze_kinetics.c
   analyze_speed.c
   analyze_write.c
+  gait_summary.c
   normative.c
   plot.c
   report.c

@@ -170,101 +170,15 @@ void gdi_json_gyro(cJSON* root, const gdiGyroRes* g) {
 
 /* ------------------------------------------------- gyroscope recordings */
 
-/* stride parameters summarised per side in summary.json */
-enum { P_STRIDE_T, P_STANCE, P_SWING, P_STANCE_PCT, P_SWING_PCT, P_CADENCE, P_STEP_T, P_DS, P_DS_PCT,
-       P_LENGTH, P_VELOCITY, NP };
-static const char* const p_name[NP] = {"stride_time_s", "stance_s", "swing_s", "stance_pct", "swing_pct",
-                                       "cadence_steps_min", "step_time_s", "double_support_s",
-                                       "double_support_pct", "stride_length_m", "velocity_m_s"};
-
-static double stride_param(const gdGaitResult* r, const gdSpatial* sp, size_t j, int p) {
-  const gdTemporal* t = &r->tp[j];
-  switch (p) {
-    case P_STRIDE_T: return t->stride_time;
-    case P_STANCE: return t->stance;
-    case P_SWING: return t->swing;
-    case P_STANCE_PCT: return t->stance_pct;
-    case P_SWING_PCT: return t->swing_pct;
-    case P_CADENCE: return t->cadence;
-    case P_STEP_T: return t->step_time;
-    case P_DS: return t->double_support;
-    case P_DS_PCT: return t->double_support_pct;
-    case P_LENGTH: return sp ? sp[j].stride_length : NAN;
-    case P_VELOCITY: return sp ? sp[j].velocity : NAN;
-  }
-  return NAN;
-}
-
-/* summary.json of a gyroscope recording: sensors (axis and bias methods),
- * events, per-side mean, SD and CV of the stride parameters over the
- * strides that are neither turns nor terminal (gait.h), left/right asymmetry */
+/* summary.json of a gyroscope recording: what it is, then the analysis's
+ * summary (gait_summary.h) */
 static gdStatus json_gyro_recording(cJSON* root, const gdGaitRecording* rec, const gdGaitResult* r,
                                     const gdSpatial* sp, const char* sl_note) {
   cJSON_AddStringToObject(root, "input_type", "gyroscopes");
   cJSON_AddStringToObject(root, "validity",
                           "a gyroscope recording gives events, strides and their temporal and spatial parameters; "
                           "no joint angles, so no torques, capacity or actuator demand");
-  gdi_json_num(root, "rate_hz", r->rate_hz);
-  cJSON_AddBoolToObject(root, "resampled", rec->resampled);
-  gdi_json_num(root, "duration_s", (double)r->n / r->rate_hz);
-  gdi_json_num(root, "still_s", r->still_s);
-  cJSON* sens = cJSON_AddArrayToObject(root, "sensors");
-  static const char* const seg_name[GD_NSEG] = {"thigh", "shank", "foot"};
-  for (int side = 0; side < 2; side++)
-    for (int g = 0; g < GD_NSEG; g++) {
-      const gdGaitSensor* S = &r->sensor[side][g];
-      if (!S->present || !r->w[side][g]) continue;
-      cJSON* o = cJSON_CreateObject();
-      char nm[32];
-      snprintf(nm, sizeof nm, "%s_%s", gdi_side_name[side], seg_name[g]);
-      cJSON_AddStringToObject(o, "sensor", nm);
-      cJSON_AddItemToObject(o, "axis", cJSON_CreateDoubleArray(S->axis.axis, 3));
-      cJSON_AddStringToObject(o, "axis_method", gd_imu_axis_method_str(S->axis.method));
-      cJSON_AddStringToObject(o, "sign_method", gd_imu_sign_method_str(S->axis.sign_method));
-      cJSON_AddItemToObject(o, "bias_rad_s", cJSON_CreateDoubleArray(S->bias, 3));
-      cJSON_AddStringToObject(o, "bias_method", gd_imu_bias_method_str(S->bias_method));
-      cJSON_AddItemToArray(sens, o);
-    }
-  cJSON* ev = cJSON_AddObjectToObject(root, "events");
-  for (int side = 0; side < 2; side++) {
-    double c[3] = {0, 0, 0};
-    for (size_t j = 0; j < r->nev; j++)
-      if (r->ev[j].side == side) c[r->ev[j].type]++;
-    if (!c[0] && !c[1] && !c[2]) continue;
-    cJSON* o = cJSON_AddObjectToObject(ev, gdi_side_name[side]);
-    for (int t = 0; t < 3; t++) cJSON_AddNumberToObject(o, gd_events_type_str((gdEventType)t), c[t]);
-    if (r->event_segment[side]) cJSON_AddStringToObject(o, "sensor", seg_name[r->event_segment[side]]);
-  }
-  cJSON_AddNumberToObject(root, "strides", (double)r->nst);
-  cJSON_AddNumberToObject(root, "bouts", r->nbout);
-  cJSON_AddNumberToObject(root, "turn_strides", (double)r->n_turn);
-  cJSON_AddNumberToObject(root, "terminal_strides", (double)r->n_terminal);
-  if (sl_note) cJSON_AddStringToObject(root, "stride_length_note", sl_note);
-  double* v = gdi_malloc((r->nst + 1) * sizeof *v);
-  if (!v) return GD_ERR_NOMEM;
-  cJSON* par = cJSON_AddObjectToObject(root, "parameters");
-  for (int p = 0; p < NP; p++) {
-    cJSON* o = cJSON_AddObjectToObject(par, p_name[p]);
-    double mean[2] = {NAN, NAN};
-    for (int side = 0; side < 2; side++) {
-      size_t m = 0;
-      for (size_t j = 0; j < r->nst; j++)
-        if (r->st[j].side == side && !(r->st[j].flags & (GD_STRIDE_TURN | GD_STRIDE_TERMINAL)))
-          v[m++] = stride_param(r, sp, j, p);
-      gdStat st = gd_temporal_stat(v, m, sizeof *v);
-      if (st.n == 0) continue;
-      cJSON* q = cJSON_AddObjectToObject(o, gdi_side_name[side]);
-      gdi_json_num(q, "mean", st.mean);
-      gdi_json_num(q, "sd", st.sd);
-      gdi_json_num(q, "cv_pct", st.cv);
-      cJSON_AddNumberToObject(q, "n", (double)st.n);
-      mean[side] = st.mean;
-    }
-    double asym = gd_temporal_asymmetry(mean[0], mean[1]);
-    if (isfinite(asym)) cJSON_AddNumberToObject(o, "asymmetry_pct", asym);
-  }
-  gdi_free(v);
-  return GD_OK;
+  return gdi_json_gait(root, r, sp, sl_note, rec->resampled);
 }
 
 

@@ -16,6 +16,7 @@
 #include "analyze_speed.h"
 #include "normative_internal.h"
 #include "gaitdyn/gyro/events.h"
+#include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/gyro/spatial.h"
 #include "gaitdyn/gyro/synth.h"
 #include "gaitdyn/trial/capacity.h"
@@ -123,6 +124,8 @@ gdStatus gdi_results_strides(const char* dir, const gdiLegRes* L, const gdStride
                              size_t nst, int* count, char* err, size_t err_sz);
 gdStatus gdi_results_actuator(const char* dir, const gdiActRow* rows, size_t n, char* err, size_t err_sz);
 gdStatus gdi_results_summary(const char* dir, cJSON* root, char* err, size_t err_sz);
+/* root as JSON text to path, atomically */
+gdStatus gdi_json_write(const char* path, const cJSON* root, char* err, size_t err_sz);
 /* JSON number, null when not finite */
 void gdi_json_num(cJSON* o, const char* key, double v);
 void gdi_json_model(cJSON* root, const gdModel* m, const gdAnalyzeSettings* s);
@@ -136,6 +139,11 @@ void gdi_json_trial(cJSON* root, const gdiLegRes* L, const gdiSpeed* speed);
  * On error *in is empty and err names the file. */
 gdStatus gdi_kinematics_read(gdiLegInput* in, const char* path, gdFormat fmt, char* err, size_t err_sz);
 void gdi_kinematics_free(gdiLegInput* in);
+
+/* ---- gait_summary.c: a gyroscope analysis as JSON (gait_summary.h) */
+
+/* rate_hz .. parameters of the summary into root */
+gdStatus gdi_json_gait(cJSON* root, const gdGaitResult* r, const gdSpatial* sp, const char* sl_note, int resampled);
 
 /* ---- analyze_gyro.c: gyroscopes */
 

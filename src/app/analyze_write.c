@@ -431,6 +431,10 @@ void gdi_json_trial(cJSON* root, const gdiLegRes* L, const gdiSpeed* speed) {
 gdStatus gdi_results_summary(const char* dir, cJSON* root, char* err, size_t err_sz) {
   char path[4096];
   snprintf(path, sizeof path, "%s/summary.json", dir);
+  return gdi_json_write(path, root, err, err_sz);
+}
+
+gdStatus gdi_json_write(const char* path, const cJSON* root, char* err, size_t err_sz) {
   char* text = cJSON_Print(root);
   if (!text) return GD_ERR_NOMEM;
   gdAtomicFile* af = NULL;

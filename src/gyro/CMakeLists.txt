@@ -10,6 +10,7 @@ gd_layer(gyro SOURCES
   gait_csv_fast.c
   gait_stream.c
   gait_map.c
+  gait_params.c
   gait_read.c
   imu.c
   spatial.c
