@@ -31,6 +31,7 @@ pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo cairo-pdf)
 find_library(CSV_LIBRARY NAMES csv REQUIRED)
 find_path(CSV_INCLUDE_DIR NAMES csv.h REQUIRED)
 find_library(M_LIBRARY m)
+find_package(Threads REQUIRED) # the CSV reader's helper threads (src/gyro/gait_csv_blocks.c)
 
 # the shared data sets beside the clone (absent on a user's machine: tests skip)
 get_filename_component(GD_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" ABSOLUTE)

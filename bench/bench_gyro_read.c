@@ -15,12 +15,14 @@
  * steadier). The two readers' recordings are hashed bit for bit (every
  * sample, n, rate, t0). Then the analysis, 3 rounds: the one-pass reader and
  * gd_gait_analyze (the recording in memory), and the file-source analysis
- * (gd_gait_read_analyze_csv's stream, src/gyro/gait_stream.c: three readings
- * of the file, only the sagittal rates kept); each with its reading, its
- * analysis, and the whole (wall, CPU), peak RSS, and the hash of its result
- * (events, strides, temporal parameters, net rotations, sagittal rates,
- * sensors) — the two must be equal; the file source's reading is its whole
- * less the analysis time of today's path. GD_BENCH_ANALYSIS_ONLY=1: only the
+ * (gd_gait_read_analyze_csv's stream, src/gyro/gait_stream.c: four readings
+ * of the file, only the sagittal rates kept) with its blocks parsed by the
+ * calling thread alone (threads 1: the baseline) and by one thread per CPU
+ * (the default; src/gyro/gait_csv_blocks.c), and their ratio; each with its
+ * reading, its analysis, and the whole (wall, CPU), peak RSS, and the hash of
+ * its result (events, strides, temporal parameters, net rotations, sagittal
+ * rates, sensors) — the three must be equal; the file source's reading is
+ * its whole less the analysis time of today's path. GD_BENCH_ANALYSIS_ONLY=1: only the
  * analysis rounds. Figures: docs/benchmarks.md §10. */
 #define _GNU_SOURCE /* wait4 */
 #include <fcntl.h>
@@ -177,7 +179,7 @@ typedef struct job {
   size_t nev, nst;  /* analysis */
 } job;
 
-enum { RUN_WC, RUN_TABLE, RUN_FAST, RUN_ANALYZE, RUN_STREAM };
+enum { RUN_WC, RUN_TABLE, RUN_FAST, RUN_ANALYZE, RUN_STREAM, RUN_STREAM1 };
 
 /* in the child: the work, its result through the pipe */
 static void child(int what, const char* path, int fd) {
@@ -192,9 +194,11 @@ static void child(int what, const char* path, int fd) {
   gdGaitResult r;
   char err[512] = "";
   double t0 = wall_s(), c0 = cpu_s();
-  if (what == RUN_STREAM) {
+  if (what == RUN_STREAM || what == RUN_STREAM1) {
     int an = 0;
-    j.status = gdi_gait_read_analyze_mode(&r, &rec, path, NULL, NULL, NULL, GDI_GAIT_ANALYZE_STREAM, &an, err,
+    gdGaitReadOptions o = gd_gait_read_default_options;
+    o.threads = what == RUN_STREAM1 ? 1 : 0;
+    j.status = gdi_gait_read_analyze_mode(&r, &rec, path, NULL, &o, NULL, GDI_GAIT_ANALYZE_STREAM, &an, err,
                                           sizeof err);
   } else {
     j.status = gdi_gait_read_csv_mode(&rec, path, NULL, NULL,
@@ -287,12 +291,14 @@ int main(void) {
     bad |= hash[1] != hash[2];
   }
   /* the analysis: today's path (the recording in memory) and the file source */
-  static const char* const aname[2] = {"one-pass reader + analyze", "file-source analysis"};
-  uint64_t ah[2] = {0, 0};
+  static const char* const aname[3] = {"one-pass reader + analyze", "file source, 1 thread",
+                                       "file source, threads"};
+  uint64_t ah[3] = {0, 0, 0};
   for (int round = 0; round < 3; round++) {
-    job wc = run(RUN_WC, path), a[2] = {run(RUN_ANALYZE, path), run(RUN_STREAM, path)};
+    job wc = run(RUN_WC, path), a[3] = {run(RUN_ANALYZE, path), run(RUN_STREAM1, path), run(RUN_STREAM, path)};
     printf("analysis round %d (wc -l wall %.2f s, CPU %.2f s):\n", round + 1, wc.wall, wc.cpu);
-    for (int w = 0; w < 2; w++) {
+    double rw1 = 0.0;
+    for (int w = 0; w < 3; w++) {
       double rw = w ? a[w].wall - (a[0].wall - a[0].wall_read) : a[w].wall_read; /* reading: less today's analysis */
       double rc = w ? a[w].cpu - (a[0].cpu - a[0].cpu_read) : a[w].cpu_read;
       printf("  %-27s whole: wall %6.2f s, CPU %6.2f s | reading: wall %6.2f s %5.0f MB/s %5.2fx wc, CPU %6.2f s "
@@ -301,10 +307,13 @@ int main(void) {
              a[w].nev, a[w].nst, a[w].status ? "  FAILED" : "");
       bad |= a[w].status != 0;
       ah[w] = a[w].hash;
+      if (w == 1) rw1 = rw;
+      if (w == 2) printf("  threads / 1 thread: reading %.2fx faster (wall)\n", rw1 / rw);
     }
-    printf("  results %s (hash %016llx / %016llx)\n", ah[0] == ah[1] ? "bit-identical" : "DIFFER",
-           (unsigned long long)ah[0], (unsigned long long)ah[1]);
-    bad |= ah[0] != ah[1];
+    printf("  results %s (hash %016llx / %016llx / %016llx)\n",
+           ah[0] == ah[1] && ah[0] == ah[2] ? "bit-identical" : "DIFFER", (unsigned long long)ah[0],
+           (unsigned long long)ah[1], (unsigned long long)ah[2]);
+    bad |= ah[0] != ah[1] || ah[0] != ah[2];
   }
   if (!given) remove(path);
   return bad;

@@ -47,8 +47,8 @@ set(GD_LIB_OBJECTS $<TARGET_OBJECTS:gdo_core> $<TARGET_OBJECTS:gdo_io>
     $<TARGET_OBJECTS:gdo_gyro> $<TARGET_OBJECTS:gdo_trial>)
 # third-party libraries: imported targets inside the build, plain names for
 # consumers of the installed static library (the headers expose none of them)
-set(GD_DEP_NAMES gsl gslcblas cjson expat csv m)
-set(GD_LIB_DEPS PkgConfig::GSL PkgConfig::CJSON PkgConfig::EXPAT ${CSV_LIBRARY} ${M_LIBRARY})
+set(GD_DEP_NAMES gsl gslcblas cjson expat csv m pthread)
+set(GD_LIB_DEPS PkgConfig::GSL PkgConfig::CJSON PkgConfig::EXPAT ${CSV_LIBRARY} ${M_LIBRARY} Threads::Threads)
 add_library(gaitdyn_static STATIC ${GD_LIB_OBJECTS})
 add_library(gaitdyn_shared SHARED ${GD_LIB_OBJECTS})
 target_link_libraries(gaitdyn_static INTERFACE

@@ -111,6 +111,7 @@ target_compile_definitions(test_gait_map PRIVATE GD_SOURCE_DIR="${PROJECT_SOURCE
 gd_add_test(test_gait)
 gd_add_test(test_gait_params)
 gd_add_test(test_gait_read)
+gd_add_test(test_gait_csv_blocks)
 gd_add_test(test_gait_csv_fast)
 target_compile_definitions(test_gait_csv_fast PRIVATE GD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gd_add_test(test_zupt)

@@ -7,6 +7,7 @@ gd_layer(gyro SOURCES
   filter_zerolag.c
   gait.c
   gait_acc.c
+  gait_csv_blocks.c
   gait_csv_fast.c
   gait_stream.c
   gait_map.c
@@ -21,4 +22,4 @@ gd_layer(gyro SOURCES
   virtual_imu.c
   xsens.c
   zupt.c
-  DEPS PkgConfig::GSL)
+  DEPS PkgConfig::GSL Threads::Threads)

@@ -34,11 +34,12 @@
 #include "core/internal.h"
 #include "io/io_internal.h"
 
-/* stop with a reason */
-static gdStatus unsupported(gdiFastCsv* fc, const char* why) {
+gdStatus gdi_fcsv_unsupported(gdiFastCsv* fc, const char* why) {
   snprintf(fc->why, sizeof fc->why, "%s", why);
   return GD_ERR_UNSUPPORTED;
 }
+
+static gdStatus unsupported(gdiFastCsv* fc, const char* why) { return gdi_fcsv_unsupported(fc, why); }
 
 /* read more bytes behind the unused rest of the block; at the end of the
  * file a last line without a newline gets one. Returns bytes added (0: end). */
@@ -132,6 +133,7 @@ gdStatus gdi_fcsv_open(gdiFastCsv* fc, const char* path, int header_rows) {
   /* a row has at least a delimiter per column (blank lines would make the guess huge) */
   double per_row = fmax(lines ? (double)probe / (double)lines : 64.0, (double)fc->hdr->ncols);
   double est = fc->size > 0 ? (fc->size - (double)p) / per_row : (double)lines;
+  fc->per_row = per_row;
   fc->rows_est = (size_t)(1.25 * est) + 4096;
   return GD_OK;
 }
@@ -223,23 +225,33 @@ static gdStatus grow(gdiFcsvGroup* g, size_t ng, size_t cap) {
   return GD_OK;
 }
 
-/* where each column's value of row i goes */
-static void bases(double** base, size_t* step, const int* dst, const size_t* off, const gdiFcsvGroup* g,
-                  size_t ncols, double* sink) {
+size_t gdi_fcsv_bases(double** base, size_t* step, const int* dst, const size_t* off, const gdiFcsvGroup* g,
+                      size_t ncols, double* sink) {
+  size_t nread = 0;
   for (size_t j = 0; j < ncols; j++) {
     base[j] = dst[j] == GDI_FCSV_SKIP ? NULL : dst[j] < 0 ? sink : g[dst[j]].v + off[j];
     step[j] = dst[j] < 0 ? 0 : g[dst[j]].stride;
+    if (base[j]) nread = j + 1;
   }
+  return nread;
 }
 
-/* one data row at *pp (it ends at a '\n' inside the block) into row i
- * (*nonfinite set on a NaN or Inf); 0: not a row this reader takes */
-static int parse_row(const char** pp, char delim, size_t ncols, double* const* base, const size_t* step, size_t i,
-                     int* nonfinite) {
+/* one data row at *pp (it ends at a '\n' before e) into row i (*nonfinite
+ * set on a NaN or Inf); 0: not a row this reader takes. The columns from
+ * L->nread on are all skipped: the row is passed over to its end unread. */
+static int parse_row(const char** pp, const char* e, const gdiFcsvLayout* L, size_t i, int* nonfinite) {
   const char* p = *pp;
+  const char delim = L->delim;
+  const size_t ncols = L->ncols;
+  double* const* base = L->base;
+  const size_t* step = L->step;
   for (size_t j = 0;; j++) {
     const char* f = p;
     double v;
+    if (j == L->nread && j < ncols) { /* the rest unread (another reading checks it) */
+      *pp = (const char*)memchr(p, '\n', (size_t)(e - p)) + 1;
+      return 1;
+    }
     if (j < ncols && !base[j]) { /* a field not wanted: passed over */
       while (*p != delim && *p != '\n') p++;
       if (*p == delim) {
@@ -272,13 +284,9 @@ static int parse_row(const char** pp, char delim, size_t ncols, double* const* b
   }
 }
 
-/* the rows of buf[pos..end) (end just after a '\n') that start before stop,
- * at most up to row cap; 0 on a row not taken */
-static int parse_rows(gdiFastCsv* fc, size_t end, size_t stop, size_t ncols, double* const* base, const size_t* step,
-                      size_t* n, size_t cap) {
-  const char* p = fc->buf + fc->pos;
-  const char* e = fc->buf + end;
-  const char* s = fc->buf + stop;
+int gdi_fcsv_parse_rows(const char** pp, const char* e, const char* s, const gdiFcsvLayout* L, size_t* n, size_t cap,
+                        int* nonfinite) {
+  const char* p = *pp;
   size_t i = *n;
   while (p < s && i < cap) {
     char c = *p;
@@ -291,12 +299,21 @@ static int parse_rows(gdiFastCsv* fc, size_t end, size_t stop, size_t ncols, dou
         continue;
       }
     }
-    if (!parse_row(&p, fc->delim, ncols, base, step, i, &fc->nonfinite)) return 0;
+    if (!parse_row(&p, e, L, i, nonfinite)) return 0;
     i++;
   }
-  fc->pos = (size_t)(p - fc->buf);
+  *pp = p;
   *n = i;
   return 1;
+}
+
+/* the rows of buf[pos..end) (end just after a '\n') that start before stop,
+ * at most up to row cap; 0 on a row not taken */
+static int parse_rows(gdiFastCsv* fc, size_t end, size_t stop, const gdiFcsvLayout* L, size_t* n, size_t cap) {
+  const char* p = fc->buf + fc->pos;
+  int ok = gdi_fcsv_parse_rows(&p, fc->buf + end, fc->buf + stop, L, n, cap, &fc->nonfinite);
+  fc->pos = (size_t)(p - fc->buf);
+  return ok;
 }
 
 /* the rows of the file into the groups' arrays: grown as needed (sink
@@ -308,12 +325,13 @@ static gdStatus read_rows(gdiFastCsv* fc, const int* dst, const size_t* off, gdi
   double** base = gdi_malloc((ncols + 1) * sizeof *base);
   size_t* step = gdi_malloc((ncols + 1) * sizeof *step);
   double sink_val = 0.0, next_report = 0.0;
+  gdiFcsvLayout L = {fc->delim, ncols, ncols, base, step};
   gdStatus st = base && step ? grow(groups, ngroups, cap) : GD_ERR_NOMEM;
   if (st == GD_ERR_NOMEM && !sink && base && step && cap > 65536) { /* the guess too large to reserve: grow as needed */
     for (size_t k = 0; k < ngroups; k++) gdi_free(groups[k].v), groups[k].v = NULL;
     st = grow(groups, ngroups, cap = 65536);
   }
-  if (st == GD_OK) bases(base, step, dst, off, groups, ncols, &sink_val);
+  if (st == GD_OK) L.nread = gdi_fcsv_bases(base, step, dst, off, groups, ncols, &sink_val);
   while (st == GD_OK) {
     /* the complete lines of the block */
     size_t end = fc->len;
@@ -330,7 +348,7 @@ static gdStatus read_rows(gdiFastCsv* fc, const int* dst, const size_t* off, gdi
       double ahead = next_report * fc->size - fc->consumed;
       if (ahead < (double)(end - pos0)) stop = pos0 + (ahead > 0 ? (size_t)ahead : 0) + 1;
     }
-    if (!parse_rows(fc, end, stop, ncols, base, step, &n, cap)) {
+    if (!parse_rows(fc, end, stop, &L, &n, cap)) {
       st = unsupported(fc, "a row the table reader reads (or refuses)");
       break;
     }
@@ -341,7 +359,7 @@ static gdStatus read_rows(gdiFastCsv* fc, const int* dst, const size_t* off, gdi
     } else if (n == cap) { /* more rows than expected */
       cap += cap / 2 + 4096;
       st = grow(groups, ngroups, cap);
-      if (st == GD_OK) bases(base, step, dst, off, groups, ncols, &sink_val);
+      if (st == GD_OK) L.nread = gdi_fcsv_bases(base, step, dst, off, groups, ncols, &sink_val);
     }
     double f = fc->size > 0 ? fc->consumed / fc->size : 0.0;
     if (progress && f >= next_report && f < 1.0) {
@@ -356,65 +374,14 @@ static gdStatus read_rows(gdiFastCsv* fc, const int* dst, const size_t* off, gdi
   return st;
 }
 
-/* field col of the line at p (ending at the '\n' at e): 1 with its value,
- * 0 when the line has fewer fields or the field is not read here */
-static int line_field(const char* p, const char* e, char delim, long col, double* v) {
-  for (long j = 0; j < col; j++) {
-    const char* d = memchr(p, delim, (size_t)(e - p));
-    if (!d) return 0;
-    p = d + 1;
-  }
-  const char* f = p;
-  if (gdi_fcsv_number(&p, v) && (*p == delim || *p == '\n' || (*p == '\r' && p[1] == '\n'))) return 1;
-  const char* end = memchr(f, delim, (size_t)(e - f));
-  if (!end) end = e;
-  size_t n = (size_t)(end - f);
-  if (n && f[n - 1] == '\r' && end == e) n--;
-  return slow_field(f, n, v) != 0;
-}
-
-gdStatus gdi_fcsv_scan(gdiFastCsv* fc, long col, double** v, size_t* nrows) {
-  size_t n = 0, cap = 0;
-  *v = NULL;
-  for (;;) {
-    size_t end = fc->len;
-    while (end > fc->pos && fc->buf[end - 1] != '\n') end--;
-    if (end == fc->pos) {
-      if (fc->len - fc->pos >= GDI_FCSV_BLOCK) return unsupported(fc, "a line longer than a block");
-      if (refill(fc) == 0) break;
-      if (ferror(fc->f)) return unsupported(fc, "read error");
-      continue;
-    }
-    const char* p = fc->buf + fc->pos;
-    const char* e = fc->buf + end;
-    while (p < e) {
-      const char* nl = memchr(p, '\n', (size_t)(e - p));
-      char c = *p;
-      if ((c == '#' || c == ' ' || c == '\t' || c == '\r' || c == '\n') &&
-          (c == '#' || blank_line(p, (size_t)(nl - p) + 1))) {
-        p = nl + 1;
-        continue;
-      }
-      if (col >= 0 && n == cap) {
-        size_t nc = cap ? cap + cap / 2 : fc->rows_est;
-        double* g = gdi_realloc(*v, nc * sizeof *g);
-        if (!g) return GD_ERR_NOMEM;
-        *v = g, cap = nc;
-      }
-      if (col >= 0 && !line_field(p, nl, fc->delim, col, &(*v)[n])) return unsupported(fc, "a row the scan does not read");
-      n++;
-      p = nl + 1;
-    }
-    fc->pos = end;
-  }
-  *nrows = n;
-  return GD_OK;
-}
-
 gdStatus gdi_fcsv_stream(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
                          size_t chunk_rows, gdiFcsvSink sink, void* sink_user, size_t* nrows, gdProgressFn progress,
                          void* progress_user) {
-  gdStatus st = read_rows(fc, dst, off, groups, ngroups, chunk_rows, sink, sink_user, nrows, progress, progress_user);
+  int taken = 0;
+  gdStatus st = gdi_fcsv_stream_blocks(fc, dst, off, groups, ngroups, chunk_rows, sink, sink_user, nrows, progress,
+                                       progress_user, &taken);
+  if (taken) return st;
+  st = read_rows(fc, dst, off, groups, ngroups, chunk_rows, sink, sink_user, nrows, progress, progress_user);
   for (size_t k = 0; k < ngroups; k++) gdi_free(groups[k].v), groups[k].v = NULL;
   return st;
 }

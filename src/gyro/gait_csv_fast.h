@@ -45,6 +45,9 @@ typedef struct gdiFastCsv {
   int nonfinite;      /* a NaN or Inf (or empty) field was read */
   char why[160];      /* the reason for GD_ERR_UNSUPPORTED */
   long data_offset;   /* byte of the file where the data rows start */
+  double per_row;     /* bytes per data row in the first block */
+  int threads;        /* gdi_fcsv_stream's threads: 0 (gdi_fcsv_open's) the online CPUs, at most 4; n > 0: n */
+  size_t block_bytes; /* gdi_fcsv_stream's blocks: 0 (gdi_fcsv_open's) about chunk_rows rows; n > 0: n bytes */
   double progress_lo, progress_hi; /* the fraction of the file read is reported as lo + (hi − lo)·f
                                       (0, 1 from gdi_fcsv_open; a caller reading the file several
                                       times gives each reading its share) */
@@ -70,26 +73,54 @@ gdStatus gdi_fcsv_open(gdiFastCsv* fc, const char* path, int header_rows);
 gdStatus gdi_fcsv_read(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
                        size_t* nrows, int* nonfinite, gdProgressFn progress, void* progress_user);
 
-/* gdi_fcsv_read in chunks, in little memory: the groups' arrays (v NULL on
- * entry) hold chunk_rows rows, and each time they are full, and once at the
- * end with the rest, sink(user, rows) gets them (rows [0, rows) of the
- * arrays; it returns GD_OK to go on, any other status stops the reading
- * with it). *nrows: all the data rows. The arrays are freed at the end. */
+/* gdi_fcsv_read in chunks, in little memory, from the first data row:
+ * sink(user, rows) gets the rows a chunk at a time, at most chunk_rows, in
+ * the file's order, in rows [0, rows) of the groups' arrays (v NULL on entry;
+ * the arrays are the reader's, valid during the call); it returns GD_OK to
+ * go on, any other status stops the reading with it. *nrows: all the data
+ * rows. A regular file is parsed by fc->threads threads
+ * (gdi_fcsv_stream_blocks); the sink runs in the caller's thread. */
 typedef gdStatus (*gdiFcsvSink)(void* user, size_t rows);
 gdStatus gdi_fcsv_stream(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
                          size_t chunk_rows, gdiFcsvSink sink, void* sink_user, size_t* nrows, gdProgressFn progress,
                          void* progress_user);
 
-/* Count the data rows (*nrows) and read field col of each (col >= 0) into
- * *v (allocated here, the caller frees it also on error; NULL for col < 0),
- * parsed as gdi_fcsv_read parses it, from the reader's position on: a quick
- * reading of one column (the rows' other fields are not looked at, so a later
- * gdi_fcsv_read may still refuse the file). GD_ERR_NOMEM; GD_ERR_UNSUPPORTED
- * (fc->why): a field not read here. */
-gdStatus gdi_fcsv_scan(gdiFastCsv* fc, long col, double** v, size_t* nrows);
+/* gdi_fcsv_stream of a regular file, its blocks parsed by fc->threads
+ * threads (gait_csv_blocks.c): the same rows, values and checks, handed to
+ * sink in the file's order, at most chunk_rows at a time. *taken 0: not
+ * this file (not a regular file, too many columns or groups): nothing done. */
+#define GDI_FCSV_BLOCKS_MAXCOLS 1024
+gdStatus gdi_fcsv_stream_blocks(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups,
+                                size_t ngroups, size_t chunk_rows, gdiFcsvSink sink, void* sink_user, size_t* nrows,
+                                gdProgressFn progress, void* progress_user, int* taken);
+
+/* GD_ERR_UNSUPPORTED with the reason in fc->why */
+gdStatus gdi_fcsv_unsupported(gdiFastCsv* fc, const char* why);
 
 /* Back to the first data row, for another reading of the file. GD_ERR_UNSUPPORTED (fc->why). */
 gdStatus gdi_fcsv_rewind(gdiFastCsv* fc);
+
+/* The layout of a reading's rows: column j goes to base[j][row * step[j]]
+ * (NULL: passed over); the columns from nread on are all passed over, so a
+ * row's rest is not looked at. */
+typedef struct gdiFcsvLayout {
+  char delim;
+  size_t ncols, nread;
+  double* const* base;
+  const size_t* step;
+} gdiFcsvLayout;
+
+/* base and step of the groups' arrays for dst and off (as gdi_fcsv_read
+ * takes them; dst[j] < 0: into *sink, not kept); returns nread. */
+size_t gdi_fcsv_bases(double** base, size_t* step, const int* dst, const size_t* off, const gdiFcsvGroup* g,
+                      size_t ncols, double* sink);
+
+/* The rows at *pp in [*pp, e) (e just after a '\n', a NUL at e) that start
+ * before s, into rows *n.. of the layout, at most up to row cap; *pp and *n
+ * are left after the last row parsed. 0: a row this reader does not take
+ * (the table reader's). */
+int gdi_fcsv_parse_rows(const char** pp, const char* e, const char* s, const gdiFcsvLayout* L, size_t* n, size_t cap,
+                        int* nonfinite);
 
 /* Close the file and free the header and the block (not the groups). */
 void gdi_fcsv_close(gdiFastCsv* fc);

@@ -42,6 +42,7 @@ const gdGaitReadOptions gd_gait_read_default_options = {
     .min_duration_s = 2.0,
     .progress = NULL,
     .progress_user = NULL,
+    .threads = 0,
 };
 
 static const char* const side_name[2] = {"left", "right"};
@@ -447,9 +448,9 @@ void gdi_gait_describe(gdGaitRecording* rec, int have[2][GD_NSEG][6], const gdGa
 
 /* the options of both readers */
 static gdStatus check_options(const char* path, const gdGaitReadOptions* o, char* err, size_t err_sz) {
-  GD_RETURN_IF(o->axis > 2 || !(o->max_gap_s >= 0) || !(o->min_duration_s >= 0), GD_ERR_ARG, err, err_sz,
-               "%s: read options out of range (axis %d, max gap %g s, min duration %g s)", path, o->axis,
-               o->max_gap_s, o->min_duration_s);
+  GD_RETURN_IF(o->axis > 2 || !(o->max_gap_s >= 0) || !(o->min_duration_s >= 0) || o->threads < 0, GD_ERR_ARG, err,
+               err_sz, "%s: read options out of range (axis %d, max gap %g s, min duration %g s, threads %d)", path,
+               o->axis, o->max_gap_s, o->min_duration_s, o->threads);
   return GD_OK;
 }
 

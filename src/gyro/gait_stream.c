@@ -10,8 +10,9 @@
  * stride's net rotation (pass 3). Pass 0 reads the time column alone: the
  * rows, the time checks and the rate, on which the still window, the axes'
  * block and chunks and the longest NaN run depend. Each pass parses the file
- * with the one-pass reader (gait_csv_fast.c) in chunks of rows (only the
- * columns it needs), rebuilds every row exactly as gd_gait_read_csv builds the
+ * with the one-pass reader (gait_csv_fast.c; its blocks parsed by one thread
+ * per CPU, gait_csv_blocks.c) in chunks of rows (only the columns it needs),
+ * rebuilds every row exactly as gd_gait_read_csv builds the
  * recording (a map's time unit and repeated rows, NaN runs filled linearly
  * through a delay line of max_gap_s rows, units, range checks) and hands it to
  * the step, which does the arithmetic of gait.c / imu.c / temporal.c on it in
@@ -110,6 +111,8 @@ typedef struct stream {
   const gdTemporalSettings* ts;
   turnAcc turn[2];
   double progress_base;
+  double* tv;             /* pass 0: the time stamps */
+  size_t ntv, cap_tv;
 } stream;
 
 static gdStatus unsupported(stream* S, const char* why) {
@@ -504,6 +507,7 @@ static gdStatus src_thighs_and_turns(void* user, gdGaitResult* r, const gdTempor
 static void stream_free(stream* S) {
   gdi_fcsv_close(&S->fc);
   gdi_free(S->ring);
+  gdi_free(S->tv);
   for (int a = 0; a < 2; a++)
     for (int s = 0; s < 2; s++)
       for (int g = 0; g < GD_NSEG; g++) gdi_free(S->cooked[a][s][g]);
@@ -520,6 +524,7 @@ static gdStatus stream_open(stream* S) {
   char why[512];
   int hr = S->map && S->map->header_rows > 0 ? S->map->header_rows : 1;
   GD_TRY(gdi_fcsv_open(&S->fc, S->path, hr));
+  S->fc.threads = S->o.threads;
   const gdTable* h = S->fc.hdr;
   if (h->ncols > 1024) return unsupported(S, "too many columns");
   gdiGaitCol* gc = gdi_calloc(h->ncols + (S->map ? 6 * S->map->nsensors : 0) + 1, sizeof *gc);
@@ -557,14 +562,34 @@ static gdStatus stream_open(stream* S) {
   return GD_OK;
 }
 
-/* pass 0: the rows counted, the time stamps read and judged as the reader's
- * build() judges them (increasing, no jump resampling could not bridge, even
- * enough not to be resampled); the time base, and the steps that depend on it */
+/* pass 0's rows: their time stamps appended to S->tv */
+static gdStatus time_sink(void* user, size_t m) {
+  stream* S = user;
+  if (S->tc < 0) return S->ntv += m, GD_OK;
+  if (S->ntv + m > S->cap_tv) {
+    size_t nc = S->cap_tv ? S->cap_tv + S->cap_tv / 2 + m : S->fc.rows_est + m;
+    double* p = gdi_realloc(S->tv, nc * sizeof *p);
+    if (!p) return GD_ERR_NOMEM;
+    S->tv = p, S->cap_tv = nc;
+  }
+  memcpy(S->tv + S->ntv, S->grp.v, m * sizeof *S->tv);
+  S->ntv += m;
+  return GD_OK;
+}
+
+/* pass 0: the rows counted, the time stamps read (the other fields are not
+ * looked at) and judged as the reader's build() judges them (increasing, no
+ * jump resampling could not bridge, even enough not to be resampled); the
+ * time base, and the steps that depend on it */
 static gdStatus time_base(stream* S) {
-  double* tv = NULL;
   size_t n = 0;
   S->fc.progress_lo = S->fc.progress_hi = 0.0;
-  gdStatus st = gdi_fcsv_scan(&S->fc, S->tc, &tv, &n);
+  for (size_t j = 0; j < S->fc.hdr->ncols; j++) S->dst[j] = GDI_FCSV_SKIP, S->off[j] = 0;
+  if (S->tc >= 0) S->dst[S->tc] = 0;
+  S->grp = (gdiFcsvGroup){1, NULL};
+  gdStatus st = gdi_fcsv_stream(&S->fc, S->dst, S->off, &S->grp, 1, CHUNK, time_sink, S, &n, NULL, NULL);
+  double* tv = S->tv;
+  S->tv = NULL;
   S->n = n;
   double rate = S->o.rate_hz > 0 ? S->o.rate_hz : NAN;
   if (st == GD_OK && n < 2) st = unsupported(S, "less than 2 rows");
@@ -592,6 +617,8 @@ static gdStatus time_base(stream* S) {
   gdi_free(tv);
   if (st == GD_OK && (double)n < S->o.min_duration_s * rate) st = unsupported(S, "shorter than min_duration_s");
   if (st != GD_OK) return st;
+  for (size_t j = 0; j < S->fc.hdr->ncols; j++) S->dst[j] = -1, S->off[j] = 0;
+  for (size_t c = 0; c < S->ng; c++) S->dst[S->gc[c].col] = 0, S->off[S->gc[c].col] = c;
   S->rate = rate;
   rate_steps(S);
   S->D = S->maxgap + 1;

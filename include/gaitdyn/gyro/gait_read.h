@@ -61,9 +61,13 @@ typedef struct gdGaitReadOptions {
   gdProgressFn progress; /* CSV: the fraction of the file read (stage "reading", as
                             gdCsvOptions.progress); .sto: not reported. NULL (default): none */
   void* progress_user;   /* passed to progress */
+  int threads;           /* threads that parse a CSV that gd_gait_read_analyze_csv reads from
+                            the file (64 MB or more; docs/gyro.md section 5.1): 0 (default)
+                            one per online CPU, at most 4; n > 0: n (1: the calling thread
+                            only); the result is the same bit for bit */
 } gdGaitReadOptions;
 
-/* {0 Hz (from time_s), axis -1 (detect), no flip, 0.1 s, 2.0 s, no progress} */
+/* {0 Hz (from time_s), axis -1 (detect), no flip, 0.1 s, 2.0 s, no progress, threads 0 (per CPU)} */
 GD_API extern const gdGaitReadOptions gd_gait_read_default_options;
 
 /* A recording read from a file: `in` is ready for gd_gait_analyze; its
