@@ -4,13 +4,15 @@
  * stride, T = 1 s, tiled), all strides of both legs, default method (BOTH).
  * Baseline: one plain trapezoid integration pass over the same four signals
  * (the least any integration-based method must do). Prints CPU seconds,
- * ratio to the baseline, strides per second and the memory the call
- * allocates (prefix integrals, 8 bytes per sample and measured signal). */
+ * ratio to the baseline, strides per second and how much the call raises the
+ * peak RSS (its scratch: the prefix integrals' checkpoints and windows, and
+ * per-stride fits; the inputs and results are allocated and touched before). */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "bench_clock.h"
@@ -84,9 +86,13 @@ int main(void) {
       for (size_t i = 0; i + 1 < n; i++) acc += 0.005 * (w[k][j][i] + w[k][j][i + 1]);
   double tb = bench_process_cpu_s() - t0;
 
+  memset(res, 0, nst * sizeof *res);
+  struct rusage u0, u1;
+  getrusage(RUSAGE_SELF, &u0);
   t0 = bench_process_cpu_s();
   gdStatus rc = gd_spatial_compute(res, st, nst, &in, NULL);
   double tc = bench_process_cpu_s() - t0;
+  getrusage(RUSAGE_SELF, &u1);
   double e = 0.0;
   size_t ok = 0;
   for (size_t q = 0; q < nst; q++)
@@ -100,8 +106,8 @@ int main(void) {
       "  gd_spatial_compute: status %d, %.3f s CPU = %.1f x baseline, %.2f M strides/s,"
       " %zu valid, worst |error| %.3f %%\n",
       (int)rc, tc, tc / tb, 1e-6 * (double)nst / tc, ok, 100.0 * e);
-  printf("  allocated by the call: %.0f MB (prefix integrals) + %.1f MB (per-stride)\n",
-         4.0 * 8.0 * (double)n / 1e6, (double)nst * 100.0 / 1e6);
+  printf("  peak RSS raised by the call: %.1f MB (inputs %.0f MB)\n", (double)(u1.ru_maxrss - u0.ru_maxrss) / 1024.0,
+         4.0 * 8.0 * (double)n / 1e6);
   for (int k = 0; k < 2; k++)
     for (int j = 0; j < 2; j++) free(w[k][j]);
   free(st);

@@ -326,6 +326,71 @@ static void test_rocker(void) {
   }
 }
 
+/* every field of two results the same double */
+static int same_spatial(const gdSpatial* a, const gdSpatial* b, int alone) {
+  const double x[] = {a->length_chord, a->length_fk, a->hip_stance, a->thigh_rot_stance, a->thigh_rot_swing,
+                      a->shank_rot_stance, a->shank_rot_swing, a->thigh_range, a->shank_range,
+                      a->thigh_drift, a->shank_drift, a->thigh_hs, a->shank_hs, a->length_both,
+                      a->stride_length, a->velocity};
+  const double y[] = {b->length_chord, b->length_fk, b->hip_stance, b->thigh_rot_stance, b->thigh_rot_swing,
+                      b->shank_rot_stance, b->shank_rot_swing, b->thigh_range, b->shank_range,
+                      b->thigh_drift, b->shank_drift, b->thigh_hs, b->shank_hs, b->length_both,
+                      b->stride_length, b->velocity};
+  size_t m = alone ? 13 : sizeof x / sizeof *x; /* a stride alone has no contralateral one */
+  return !memcmp(x, y, m * sizeof *x);
+}
+
+/* The prefix integrals are kept as checkpoints and a moving window
+ * (spatial.c): every result must be the same double whatever the order of
+ * the strides, with each stride computed alone, and at 1 kHz (a stride
+ * longer than the window) with a NaN gap between strides; and a stride's
+ * rotations must agree with the direct integral (gd_spatial_integral). */
+static void test_prefix_windows(void) {
+  gdSynthSettings s = gd_synth_default_settings;
+  s.rate_hz = 1000.0;
+  s.n_strides = 12;
+  gdSynthTrial tr;
+  GD_CHECK_EQ_INT(gd_synth_walk(&tr, &s), GD_OK);
+  /* a NaN gap between the right leg's 4th and 5th strides, outside every stride */
+  const gdStride* r4 = &tr.leg[GD_RIGHT].strides[3];
+  size_t gap = (size_t)((r4->next_hs_time - tr.t[0]) * tr.rate_hz) + 2;
+  for (size_t i = gap; i < gap + 3; i++) tr.leg[GD_RIGHT].shank.gyro[i] = NAN;
+  gdStride st[64], sh[64];
+  gdSpatial a[64], b[64], c[64];
+  size_t n = all_strides(st, &tr), keep = 0;
+  for (size_t j = 0; j < n; j++) /* the strides around the gap would fail: left out */
+    if (!(st[j].side == GD_RIGHT && st[j].hs_time < tr.t[gap + 3] && st[j].next_hs_time > tr.t[gap])) st[keep++] = st[j];
+  n = keep;
+  gdSpatialInput in;
+  input_of(&in, &tr);
+  GD_CHECK_EQ_INT(gd_spatial_compute(a, st, n, &in, NULL), GD_OK);
+  for (size_t j = 0; j < n; j++) sh[j] = st[(j * 7 + 3) % n]; /* n is not a multiple of 7 */
+  GD_CHECK(n % 7 != 0);
+  GD_CHECK_EQ_INT(gd_spatial_compute(b, sh, n, &in, NULL), GD_OK);
+  int order = 1, alone = 1, direct = 1;
+  size_t valid = 0;
+  for (size_t j = 0; j < n; j++) {
+    order &= same_spatial(&a[(j * 7 + 3) % n], &b[j], 0);
+    GD_CHECK_EQ_INT(gd_spatial_compute(&c[j], &st[j], 1, &in, NULL), GD_OK);
+    alone &= same_spatial(&a[j], &c[j], 1);
+    if (!isfinite(a[j].shank_rot_stance)) continue;
+    valid++;
+    const double* w = in.shank_rate[st[j].side];
+    double I_st = gd_spatial_integral(w, in.n, in.t0, in.rate_hz, st[j].hs_time, st[j].to_time);
+    double I_all = gd_spatial_integral(w, in.n, in.t0, in.rate_hz, st[j].hs_time, st[j].next_hs_time);
+    double T = st[j].next_hs_time - st[j].hs_time, want = I_st - I_all / T * (st[j].to_time - st[j].hs_time);
+    direct &= fabs(a[j].shank_rot_stance - want) < 1e-9 && fabs(a[j].shank_drift - I_all / T) < 1e-9;
+  }
+  GD_CHECK_MSG(order, "results depend on the order of the strides");
+  GD_CHECK_MSG(alone, "a stride alone differs from the same stride among the others");
+  GD_CHECK_MSG(direct, "rotations differ from the direct integrals");
+  GD_CHECK_MSG(valid + 2 >= n, "%zu of %zu strides valid", valid, n);
+  printf("prefix windows: %zu strides at 1 kHz (%.0f samples a stride), a NaN gap: the same doubles in "
+         "shuffled order and alone, rotations equal to the direct integrals\n",
+         n, (st[0].next_hs_time - st[0].hs_time) * tr.rate_hz);
+  gd_synth_free(&tr);
+}
+
 static void test_bad_input(void) {
   gdSynthTrial tr;
   GD_CHECK_EQ_INT(gd_synth_walk(&tr, NULL), GD_OK);
@@ -1079,6 +1144,7 @@ int main(void) {
   test_mismatch();
   test_rocker();
   test_bad_input();
+  test_prefix_windows();
   test_gtk();
   test_pig();
   test_osim();

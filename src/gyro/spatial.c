@@ -72,7 +72,7 @@ double gd_spatial_hip_advance(double thigh_length, double shank_length, double t
 /* integration of a uniformly sampled rate */
 
 /* slope of the rate at sample i: central difference, one-sided at the ends */
-static double slope(const double* w, size_t n, size_t i, double h) {
+static inline double slope(const double* w, size_t n, size_t i, double h) {
   if (i == 0) return (w[1] - w[0]) / h;
   if (i >= n - 1) return (w[n - 1] - w[n - 2]) / h;
   return (w[i + 1] - w[i - 1]) / (2.0 * h);
@@ -157,12 +157,30 @@ typedef struct fit {
   double range_t, range_s;
 } fit;
 
+/* The prefix integral P_i = ∫_t0^t_i w of a rate, without n doubles: P at
+ * every PREFIX_STEP-th sample (the checkpoints, filled as the samples are
+ * first reached) and a window of PREFIX_WIN values around the samples asked
+ * for, filled from the window before it or the checkpoint below by the same
+ * additions in the same order as the whole prefix, so every P_i is the same
+ * double (a stride's integrals are differences of P at its ends; strides
+ * come in time order, so a pass over them computes each P_i about once) */
+#define PREFIX_STEP 64
+#define PREFIX_WIN 1024
+typedef struct prefix {
+  const double* w;
+  size_t n;
+  double h;
+  double* cp;   /* n / PREFIX_STEP + 1 checkpoints, ncp of them known */
+  size_t ncp;
+  double* win;  /* P_lo .. P_lo+len−1 */
+  size_t lo, len;
+} prefix;
+
 typedef struct leg {
   const double* wt;
   const double* ws;
   double lt, ls;
-  double* pt; /* prefix integrals ∫_t0^t_i of wt and ws (O(1) integrals) */
-  double* ps;
+  prefix pt, ps; /* of wt and ws */
 } leg;
 
 typedef struct sig {
@@ -170,35 +188,68 @@ typedef struct sig {
   double t0, rate;
 } sig;
 
-/* prefix integral P[i] = ∫_t0^t_i w (same quadrature as gd_spatial_integral) */
-static void prefix(double* P, const double* w, size_t n, double h) {
-  P[0] = 0.0;
-  for (size_t i = 0; i + 1 < n; i++) {
-    /* a gap (NaN) outside the strides must not poison the later sums: fall
-     * back to the trapezoid, or skip the interval (strides over it fail) */
-    double d = whole(w, n, i, h);
-    if (!isfinite(d)) d = 0.5 * h * (w[i] + w[i + 1]);
-    P[i + 1] = P[i] + (isfinite(d) ? d : 0.0);
+/* P_j from P_i = v (i <= j < n), each P_k also into out[k − i] (out
+ * nullable) and the checkpoints not yet known: P_k+1 = P_k + whole() of
+ * interval k (each slope computed once: the same doubles); a gap (NaN)
+ * outside the strides must not poison the later sums, so there the
+ * trapezoid, or nothing (strides over it fail) */
+static double prefix_run(prefix* P, size_t i, size_t j, double v, double* out) {
+  const double* w = P->w;
+  const double a = 0.5 * P->h, c = P->h * P->h / 12.0;
+  double m0 = slope(w, P->n, i, P->h);
+  for (size_t k = i;; k++) {
+    if (out) out[k - i] = v;
+    if (k % PREFIX_STEP == 0 && k / PREFIX_STEP == P->ncp) P->cp[P->ncp++] = v;
+    if (k == j) return v;
+    double m1 = slope(w, P->n, k + 1, P->h);
+    double d = a * (w[k] + w[k + 1]) + c * (m0 - m1);
+    if (!isfinite(d)) d = a * (w[k] + w[k + 1]);
+    v = v + (isfinite(d) ? d : 0.0);
+    m0 = m1;
   }
 }
 
+static void prefix_init(prefix* P, const double* w, size_t n, double h, double* cp, double* win) {
+  *P = (prefix){w, n, h, cp, 1, win, 0, 0};
+  cp[0] = 0.0;
+}
+
+/* P_i (i < n) */
+static double prefix_at(prefix* P, size_t i) {
+  if (i >= P->lo && i - P->lo < P->len) return P->win[i - P->lo];
+  /* a window starting a little before i (earlier samples of the stride
+   * follow): from the old window where they overlap, else from the last
+   * checkpoint known at or below its start */
+  size_t lo = i > PREFIX_WIN / 4 ? i - PREFIX_WIN / 4 : 0, keep = 1;
+  if (P->len && lo >= P->lo && lo < P->lo + P->len) {
+    keep = P->lo + P->len - lo;
+    memmove(P->win, P->win + (lo - P->lo), keep * sizeof *P->win);
+  } else {
+    size_t c = lo / PREFIX_STEP < P->ncp ? lo / PREFIX_STEP : P->ncp - 1;
+    P->win[0] = prefix_run(P, c * PREFIX_STEP, lo, P->cp[c], NULL);
+  }
+  P->lo = lo;
+  P->len = P->n - lo < PREFIX_WIN ? P->n - lo : PREFIX_WIN;
+  if (keep < P->len) prefix_run(P, lo + keep - 1, lo + P->len - 1, P->win[keep - 1], P->win + keep - 1);
+  return P->win[i - P->lo];
+}
+
 /* ∫_t0^t w from the prefix and the sub-sample part */
-static double prim(const double* P, const double* w, const sig* g, double t) {
+static double prim(prefix* P, const sig* g, double t) {
   size_t i;
   double f;
   locate(g->n, g->t0, g->rate, t, &i, &f);
-  return P[i] + partial(w, g->n, i, f, 1.0 / g->rate);
+  return prefix_at(P, i) + partial(P->w, g->n, i, f, 1.0 / g->rate);
 }
 
 /* forward angle ψ(t) of a rate over a stride: ∫_hs^t w − m (t − hs) */
-static double psi_at(const double* w, const double* P, const sig* g, double hs, double m,
-                     double t) {
-  return prim(P, w, g, t) - prim(P, w, g, hs) - m * (t - hs);
+static double psi_at(prefix* P, const sig* g, double hs, double m, double t) {
+  return prim(P, g, t) - prim(P, g, hs) - m * (t - hs);
 }
 
-static void fit_angles(const fit* F, const leg* L, const sig* g, double t, double* tt, double* ts) {
-  *tt = psi_at(L->wt, L->pt, g, F->hs, F->mt, t) + F->ct;
-  *ts = -psi_at(L->ws, L->ps, g, F->hs, F->ms, t) + F->cs;
+static void fit_angles(const fit* F, leg* L, const sig* g, double t, double* tt, double* ts) {
+  *tt = psi_at(&L->pt, g, F->hs, F->mt, t) + F->ct;
+  *ts = -psi_at(&L->ps, g, F->hs, F->ms, t) + F->cs;
 }
 
 /* angle φ at the hip between thigh and hip-ankle line (docs/paper-errata.md §3) */
@@ -223,7 +274,7 @@ static double stance_advance(const leg* L, const gdSpatialSettings* s, double tt
 
 /* drift-free angles of a stride and the two anchors (knee minimum, symmetric
  * leg line), from the legs' prefix integrals */
-static gdStatus stride_fit(fit* F, const gdStride* st, const leg* L, const sig* g,
+static gdStatus stride_fit(fit* F, const gdStride* st, leg* L, const sig* g,
                            const gdSpatialSettings* s) {
   memset(F, 0, sizeof *F);
   F->hs = st->hs_time;
@@ -241,14 +292,14 @@ static gdStatus stride_fit(fit* F, const gdStride* st, const leg* L, const sig* 
     if (!isfinite(L->wt[i]) || !isfinite(L->ws[i])) return GD_ERR_NONFINITE;
   /* drift removal: linear de-trend of each angle over the stride (mean rate) */
   double T = F->nhs - F->hs;
-  double qt0 = prim(L->pt, L->wt, g, F->hs), qs0 = prim(L->ps, L->ws, g, F->hs);
-  F->mt = s->detrend ? (prim(L->pt, L->wt, g, F->nhs) - qt0) / T : 0.0;
-  F->ms = s->detrend ? (prim(L->ps, L->ws, g, F->nhs) - qs0) / T : 0.0;
+  double qt0 = prim(&L->pt, g, F->hs), qs0 = prim(&L->ps, g, F->hs);
+  F->mt = s->detrend ? (prim(&L->pt, g, F->nhs) - qt0) / T : 0.0;
+  F->ms = s->detrend ? (prim(&L->ps, g, F->nhs) - qs0) / T : 0.0;
   /* rotations per phase (forward +) */
-  double pt_to = psi_at(L->wt, L->pt, g, F->hs, F->mt, F->to);
-  double pt_end = psi_at(L->wt, L->pt, g, F->hs, F->mt, F->nhs);
-  double ps_to = psi_at(L->ws, L->ps, g, F->hs, F->ms, F->to);
-  double ps_end = psi_at(L->ws, L->ps, g, F->hs, F->ms, F->nhs);
+  double pt_to = psi_at(&L->pt, g, F->hs, F->mt, F->to);
+  double pt_end = psi_at(&L->pt, g, F->hs, F->mt, F->nhs);
+  double ps_to = psi_at(&L->ps, g, F->hs, F->ms, F->to);
+  double ps_end = psi_at(&L->ps, g, F->hs, F->ms, F->nhs);
   F->rot_t_st = pt_to;
   F->rot_t_sw = pt_end - pt_to;
   F->rot_s_st = ps_to;
@@ -261,8 +312,8 @@ static gdStatus stride_fit(fit* F, const gdStride* st, const leg* L, const sig* 
   double kmin = 0.0; /* relative knee ψt − ψs at hs is 0 */
   size_t ik = (size_t)-1;
   /* sample angles ψ_i = P_i − P(hs) − m (t_i − hs) */
-#define PSI_T(i) (L->pt[i] - qt0 - F->mt * (g->t0 + (double)(i) / g->rate - F->hs))
-#define PSI_S(i) (L->ps[i] - qs0 - F->ms * (g->t0 + (double)(i) / g->rate - F->hs))
+#define PSI_T(i) (prefix_at(&L->pt, i) - qt0 - F->mt * (g->t0 + (double)(i) / g->rate - F->hs))
+#define PSI_S(i) (prefix_at(&L->ps, i) - qs0 - F->ms * (g->t0 + (double)(i) / g->rate - F->hs))
   for (size_t i = a; i <= b && b >= a; i++) {
     double pt = PSI_T(i), ps = PSI_S(i);
     if (pt < tmin) tmin = pt;
@@ -329,15 +380,16 @@ gdStatus gd_spatial_compute(gdSpatial* res, const gdStride* st, size_t nst,
     L[k].ws = in->shank_rate[k];
     L[k].lt = in->thigh_length[k];
     L[k].ls = in->shank_length[k];
+    L[k].pt = L[k].ps = (prefix){0};
     if (L[k].wt && L[k].ws && !(L[k].lt > 0.0 && L[k].ls > 0.0)) return GD_ERR_ARG;
   }
   for (size_t j = 0; j < nst; j++)
     if (st[j].side != GD_LEFT && st[j].side != GD_RIGHT) return GD_ERR_ARG;
   sig g = {in->n, in->t0, in->rate_hz};
-  /* scratch: the prefix integrals of the measured legs (2n per leg) */
-  size_t npre = 0;
+  /* scratch: the prefix integrals' checkpoints and windows, 2 per measured leg */
+  size_t npre = 0, ncp = in->n / PREFIX_STEP + 1;
   for (int k = 0; k < 2; k++) npre += (L[k].wt && L[k].ws) ? 2 : 0;
-  double* at = gdi_malloc((npre ? npre : 1) * in->n * sizeof(double));
+  double* at = gdi_malloc((npre ? npre : 1) * (ncp + PREFIX_WIN) * sizeof(double));
   fit* fits = gdi_calloc(nst ? nst : 1, sizeof(fit));
   hsIdx* ord = gdi_malloc((nst ? nst : 1) * sizeof(hsIdx));
   if (!at || !fits || !ord) {
@@ -349,13 +401,11 @@ gdStatus gd_spatial_compute(gdSpatial* res, const gdStride* st, size_t nst,
   {
     double* pp = at;
     for (int k = 0; k < 2; k++) {
-      L[k].pt = L[k].ps = NULL;
       if (!(L[k].wt && L[k].ws)) continue;
-      L[k].pt = pp;
-      L[k].ps = pp + in->n;
-      pp += 2 * in->n;
-      prefix(L[k].pt, L[k].wt, in->n, 1.0 / in->rate_hz);
-      prefix(L[k].ps, L[k].ws, in->n, 1.0 / in->rate_hz);
+      prefix_init(&L[k].pt, L[k].wt, in->n, 1.0 / in->rate_hz, pp, pp + ncp);
+      pp += ncp + PREFIX_WIN;
+      prefix_init(&L[k].ps, L[k].ws, in->n, 1.0 / in->rate_hz, pp, pp + ncp);
+      pp += ncp + PREFIX_WIN;
     }
   }
   /* per side, strides by heel-strike time: left first, then right */
@@ -376,7 +426,7 @@ gdStatus gd_spatial_compute(gdSpatial* res, const gdStride* st, size_t nst,
   for (size_t j = 0; j < nst && rc == GD_OK; j++) {
     gdSpatial* r = &res[j];
     const fit* F = &fits[j];
-    const leg* X = &L[st[j].side];
+    leg* X = &L[st[j].side];
     gd_spatial_init(r, &st[j], 1);
     r->method = s->method == GD_STRIDE_AUTO ? GD_STRIDE_FK : s->method;
     if (!F->ok) continue;
@@ -412,7 +462,7 @@ gdStatus gd_spatial_compute(gdSpatial* res, const gdStride* st, size_t nst,
      * contralateral heel strike inside the stride, each leg used only from its
      * own heel strike to the opposite one */
     int other = st[j].side == GD_LEFT ? GD_RIGHT : GD_LEFT;
-    const leg* Y = &L[other];
+    leg* Y = &L[other];
     /* first contralateral heel strike after this one (binary search) */
     const hsIdx* oy = side_ord[other];
     size_t lo = 0, hi = cnt[other];
