@@ -34,7 +34,10 @@
  * accelerometer's impact (the spread of those offsets across the feet); and
  * the toe-off markers of to_markers.h (thigh + shank, shank only) against the
  * toe release at 10/20/30 % and against the foot IMU's toe-offs at the same
- * contacts, with each marker's own SD by a three-cornered hat. */
+ * contacts, with each marker's own SD by a three-cornered hat; and the heel
+ * strikes' three-cornered hats (shank gyroscope, heel pressure onset, and the
+ * shank accelerometer's impact peak or the foot IMU's heel strike): each
+ * timing's own scatter. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -91,6 +94,18 @@ static void foot_markers(double (*out)[TOM_N], const gdGaitResult* r, int s, int
   free(w);
 }
 
+/* three-cornered hat: three series A, B, C with independent errors give each one's own SD from the
+ * SDs of their differences A − B, A − C, B − C (or C − B): own[j][0..2] for all contacts (j 0) and
+ * within a foot (j 1), s */
+static void hat3(double own[2][3], const tomSummary* ab, const tomSummary* ac, const tomSummary* bc) {
+  for (int j = 0; j < 2; j++) {
+    double x = j ? ab->within : ab->sd, y = j ? ac->within : ac->sd, z = j ? bc->within : bc->sd;
+    own[j][0] = sqrt(fmax(0.0, 0.5 * (x * x + y * y - z * z)));
+    own[j][1] = sqrt(fmax(0.0, 0.5 * (x * x + z * z - y * y)));
+    own[j][2] = sqrt(fmax(0.0, 0.5 * (y * y + z * z - x * x)));
+  }
+}
+
 static void print_stats(const char* what, const stats* s) {
   printf("  %s: n %d, mean |error| %.1f ms, bias %+.1f ms, SD %.1f ms, missed %d, extra %d\n", what, s->n,
          1e3 * mean_abs(s), 1e3 * bias(s), 1e3 * sd(s), s->missed, s->extra);
@@ -118,6 +133,9 @@ int main(void) {
   double off_pr[2 * MARPINO_NTRIAL], off_acc[2 * MARPINO_NTRIAL];
   int nfoot = 0;
   stats to_vs_foot = {0}; /* shank-only TO minus the foot rules' TO of the same contact */
+  /* heel strikes by three sensors at the same contacts, grouped by foot: [the shank accelerometer's
+   * impact peak, the foot IMU's heel strike][gyroscope − pressure, gyroscope − third, pressure − third] */
+  static tomStats hs_hat[2][3];
   /* toe-off markers (to_markers.h) of thigh + shank [0] and shank only [1] against the toe release at
    * each threshold [0..NTHR) and the foot IMU's toe-off [NTHR], grouped by foot */
   static tomStats tom_st[2][TOM_N][NTHR + 1];
@@ -140,8 +158,8 @@ int main(void) {
     size_t n = t->nrows - 1; /* sensor 1's last row repeats the one before */
     const char* cols[2][2] = {{"Ext2_6", "Ext1_6"}, {"Ext2_1", "Ext1_1"}}; /* [side][heel, toe] */
     footRef ref[2];
-    double shank_to[2][MAXREF];
-    for (int k = 0; k < 2 * MAXREF; k++) shank_to[k / MAXREF][k % MAXREF] = NAN;
+    double shank_to[2][MAXREF], shank_hs[2][MAXREF];
+    for (int k = 0; k < 2 * MAXREF; k++) shank_to[k / MAXREF][k % MAXREF] = shank_hs[k / MAXREF][k % MAXREF] = NAN;
     for (int s = 0; s < 2; s++) {
       long ch = gd_table_find(t, cols[s][0]), cp = gd_table_find(t, cols[s][1]);
       GD_CHECK(ch >= 0 && cp >= 0);
@@ -198,11 +216,25 @@ int main(void) {
         stats f = {0}; /* this foot's heel strikes: its own offset and the scatter about it */
         score(&f, &r, s, GD_EVENT_HS, R->hs, R->nhs, R->lift + 0.05, R->land - 0.15, 0.2, mhs);
         merge(&hs[v], &f);
+        int foot = (int)tr * 2 + s;
+        for (int k = 0; k < R->nhs && v == 1; k++) shank_hs[s][k] = mhs[k];
+        for (int k = 0; k < R->nhs && v == 3; k++) { /* the foot IMU as the third sensor */
+          if (isnan(mhs[k]) || isnan(shank_hs[s][k]) || isnan(R->hs[k])) continue;
+          tom_add(&hs_hat[1][0], foot, shank_hs[s][k] - R->hs[k]);
+          tom_add(&hs_hat[1][1], foot, shank_hs[s][k] - mhs[k]);
+          tom_add(&hs_hat[1][2], foot, R->hs[k] - mhs[k]);
+        }
         if (v == 1 && f.n) {
           double lag = 0;
           int nl = 0;
-          for (int k = 0; k < R->nhs; k++)
-            if (!isnan(mhs[k])) lag += impact_peak_lag(rec.acc[s][GD_SHANK], r.n, r.t0, r.rate_hz, mhs[k]), nl++;
+          for (int k = 0; k < R->nhs; k++) {
+            if (isnan(mhs[k]) || isnan(R->hs[k])) continue;
+            double l = impact_peak_lag(rec.acc[s][GD_SHANK], r.n, r.t0, r.rate_hz, mhs[k]);
+            lag += l, nl++;
+            tom_add(&hs_hat[0][0], foot, mhs[k] - R->hs[k]);
+            tom_add(&hs_hat[0][1], foot, -l);
+            tom_add(&hs_hat[0][2], foot, R->hs[k] - (mhs[k] + l));
+          }
           off_pr[nfoot] = f.sum / f.n, off_acc[nfoot] = lag / nl, nfoot++;
           floor_sum += fabs(f.sum), floor_n += f.n;
         }
@@ -212,7 +244,6 @@ int main(void) {
           within_ss[v] += f.sum2 - f.n * m * m, within_df[v] += f.n - 1;
         }
         score(&to[v][0], &r, s, GD_EVENT_TO, R->to[0], R->nto, R->first_land, R->land, 0.3, mto);
-        int foot = (int)tr * 2 + s;
         if (v <= 1) {
           /* the valley run's toe-offs, matched to the reference as the main run's are */
           double vto[MAXREF];
@@ -308,19 +339,28 @@ int main(void) {
          "own SD of the marker, of the release, of the foot rule (within a foot in brackets):\n");
   for (int u = 0; u < 2; u++)
     for (int m = 0; m < TOM_N; m++) {
-      const tomSummary *a = &ts[u][m][3], *c = &ts[u][m][NTHR];
-      if (!a->n) continue;
-      double x[2][3]; /* [all, within][marker, release, foot] variances */
-      for (int j = 0; j < 2; j++) {
-        double kp = j ? a->within : a->sd, kf = j ? c->within : c->sd, fp = j ? fp30.within : fp30.sd;
-        x[j][0] = 0.5 * (kp * kp + kf * kf - fp * fp), x[j][1] = 0.5 * (kp * kp + fp * fp - kf * kf);
-        x[j][2] = 0.5 * (kf * kf + fp * fp - kp * kp);
-      }
-      for (int j = 0; j < 2; j++) own[u][m][j] = sqrt(fmax(0.0, x[j][0]));
+      if (!ts[u][m][3].n) continue;
+      double x[2][3]; /* [all, within][marker, release, foot] SDs */
+      hat3(x, &ts[u][m][3], &ts[u][m][NTHR], &fp30);
+      for (int j = 0; j < 2; j++) own[u][m][j] = x[j][0];
       printf("  %-13s %-23s %5.1f (%4.1f) | %5.1f (%4.1f) | %5.1f (%4.1f)\n", u ? "shank only" : "thigh + shank",
-             tom_name[m], 1e3 * sqrt(fmax(0.0, x[0][0])), 1e3 * sqrt(fmax(0.0, x[1][0])), 1e3 * sqrt(fmax(0.0, x[0][1])),
-             1e3 * sqrt(fmax(0.0, x[1][1])), 1e3 * sqrt(fmax(0.0, x[0][2])), 1e3 * sqrt(fmax(0.0, x[1][2])));
+             tom_name[m], 1e3 * x[0][0], 1e3 * x[1][0], 1e3 * x[0][1], 1e3 * x[1][1], 1e3 * x[0][2], 1e3 * x[1][2]);
     }
+  /* the same for the heel strikes: where the scatter against the heel pressure comes from */
+  printf("three-cornered hat of the heel strikes (independent errors assumed), ms: own SD (within a foot):\n");
+  static const char* const hat_name[2] = {"shank accelerometer's impact peak", "foot IMU's heel strike (foot rules)"};
+  for (int h = 0; h < 2; h++) {
+    tomSummary ab = tom_summary(&hs_hat[h][0]), ac = tom_summary(&hs_hat[h][1]), bc = tom_summary(&hs_hat[h][2]);
+    double x[2][3];
+    hat3(x, &ab, &ac, &bc);
+    printf("  shank gyroscope (shank only) %5.1f (%4.1f) | heel pressure onset %5.1f (%4.1f) | %s %5.1f (%4.1f); "
+           "n %d\n", 1e3 * x[0][0], 1e3 * x[1][0], 1e3 * x[0][1], 1e3 * x[1][1], hat_name[h], 1e3 * x[0][2],
+           1e3 * x[1][2], ab.n);
+    /* today: the gyroscope's own SD 9.6 / 11.3 ms, the pressure's 26.8 / 20.0 ms */
+    GD_CHECK_MSG(ab.n >= 130 && x[0][0] < 0.0135 && x[0][1] > 1.5 * x[0][0],
+                 "heel-strike hat with the %s: gyroscope %.1f ms, pressure %.1f ms", hat_name[h], 1e3 * x[0][0],
+                 1e3 * x[0][1]);
+  }
   /* the reference itself: at most the 144 contacts PROVENANCE counts in the walks, most of them */
   GD_CHECK(nref_hs + untimed >= 140 && nref_hs + untimed <= 144);
   GD_CHECK(nstride_ref >= 100);
