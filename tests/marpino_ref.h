@@ -40,6 +40,7 @@ typedef struct footRef {
   double hs[MAXREF], to[NTHR][MAXREF]; /* s */
   double lift, land;                   /* s: first lift-off, final landing (not scored) */
   double first_land;                   /* s: end of the first swing (the initiation step's landing) */
+  double last_lift;                    /* s: start of the final swing (its end is the final landing) */
   int untimed_hs;
 } footRef;
 
@@ -160,6 +161,7 @@ static inline void foot_reference(footRef* R, const double* h, const double* p, 
     R->lift = t0 + R->sw0[0] / rate;
     R->land = t0 + R->sw1[R->nsw - 1] / rate;
     R->first_land = t0 + R->sw1[0] / rate;
+    R->last_lift = t0 + R->sw0[R->nsw - 1] / rate;
     for (int k = 0; k + 1 < R->nsw; k++) { /* HS after swings 0..nsw-2 */
       double t = heel_onset(h, n, (size_t)R->sw0[k], (size_t)R->sw1[k], rate, t0);
       if (isnan(t)) R->untimed_hs++;
@@ -223,6 +225,23 @@ static inline void score(stats* s, const gdGaitResult* r, int side, gdEventType 
     for (int k = 0; k < nref; k++) near_untimed |= isnan(ref[k]);
     if (!near_untimed) s->extra++;
   }
+}
+
+/* one foot's heel strikes scored (score() from its first lift-off + lo until the final swing's
+ * start or the final landing − hi, within win): the final swing's heel strikes are the termination
+ * contact's, which is not scored (as the final landing is not): the first of them is that contact
+ * (*term: its time, NaN: none), any other one is extra */
+static inline void score_hs(stats* s, const gdGaitResult* r, int side, const footRef* R, double lo, double hi,
+                            double win, double* matched, double* term) {
+  score(s, r, side, GD_EVENT_HS, R->hs, R->nhs, R->lift + lo, fmin(R->land - hi, R->last_lift), win, matched);
+  int nterm = 0;
+  *term = NAN;
+  for (size_t e = 0; e < r->nev; e++) {
+    const gdEvent* ev = &r->ev[e];
+    if (ev->side != side || ev->type != GD_EVENT_HS || ev->time <= R->last_lift || ev->time >= R->land + win) continue;
+    if (nterm++ == 0) *term = ev->time;
+  }
+  s->extra += nterm > 1 ? nterm - 1 : 0;
 }
 
 static inline void merge(stats* a, const stats* b) {

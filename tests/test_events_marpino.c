@@ -13,7 +13,9 @@
  *    foot flat on its midfoot also reads near the swing floor, but does not
  *    rotate); the first swing's start is the lift-off from standing, the
  *    last swing's end the final landing; these two are not scored
- *    (initiation and termination contacts), and a detected toe-off before
+ *    (initiation and termination contacts: the first heel strike detected
+ *    in the final swing is the termination contact's, a second one is
+ *    extra; marpino_ref.h score_hs), and a detected toe-off before
  *    the first swing's end is the initiation step's, not an extra one (the
  *    pressure can read "unloaded" up to 1.3 s before that toe leaves, while
  *    the weight shifts to the other foot);
@@ -136,6 +138,7 @@ int main(void) {
   /* heel strikes by three sensors at the same contacts, grouped by foot: [the shank accelerometer's
    * impact peak, the foot IMU's heel strike][gyroscope − pressure, gyroscope − third, pressure − third] */
   static tomStats hs_hat[2][3];
+  static tomStats term_hs[NVAR]; /* the termination contact's heel strike from the final landing */
   /* toe-off markers (to_markers.h) of thigh + shank [0] and shank only [1] against the toe release at
    * each threshold [0..NTHR) and the foot IMU's toe-off [NTHR], grouped by foot */
   static tomStats tom_st[2][TOM_N][NTHR + 1];
@@ -214,7 +217,9 @@ int main(void) {
         if (R->nsw < 2) continue;
         double mhs[MAXREF], mto[MAXREF];
         stats f = {0}; /* this foot's heel strikes: its own offset and the scatter about it */
-        score(&f, &r, s, GD_EVENT_HS, R->hs, R->nhs, R->lift + 0.05, R->land - 0.15, 0.2, mhs);
+        double term;
+        score_hs(&f, &r, s, R, 0.05, 0.15, 0.2, mhs, &term);
+        tom_add(&term_hs[v], 0, term - R->land);
         merge(&hs[v], &f);
         int foot = (int)tr * 2 + s;
         for (int k = 0; k < R->nhs && v == 1; k++) shank_hs[s][k] = mhs[k];
@@ -303,6 +308,10 @@ int main(void) {
     }
     printf("  stride time: n %d, mean |error| %.1f ms\n", stt[v].st_n,
            1e3 * stt[v].st_abs / (stt[v].st_n ? stt[v].st_n : 1));
+    tomSummary tm = tom_summary(&term_hs[v]);
+    printf("  termination contacts (the final landings, not scored): a heel strike on %d of the 38 feet, from the "
+           "final swing's end in the pressure %+.0f ms (%+.0f to %+.0f)\n", tm.n, 1e3 * tm.bias, 1e3 * term_hs[v].emin,
+           1e3 * term_hs[v].emax);
   }
   printf("per foot (%d feet), SD across feet of the mean offset of the shank gyroscope's heel strike: from the heel "
          "pressure %.1f ms, from the shank accelerometer's impact peak %.1f ms\n",
@@ -373,8 +382,10 @@ int main(void) {
     GD_CHECK(stt[v].st_n >= 100);
     GD_CHECK(sd(&to[v][0]) < 0.053);
   }
-  /* thigh + shank: one extra heel strike, in the air before the last step's slow toe-first landing */
-  GD_CHECK(hs[0].extra <= 1 && hs[1].extra == 0 && hs[2].extra == 0);
+  /* no extra heel strike (with thigh + shank, 20180713_3's termination contact, a slow toe-first
+   * final landing, is found 381 ms before the final swing ends in the pressure: the final swing's
+   * first heel strike, not an extra one) */
+  GD_CHECK(hs[0].extra == 0 && hs[1].extra == 0 && hs[2].extra == 0);
   GD_CHECK(mean_abs(&hs[0]) < 0.021 && mean_abs(&hs[1]) < 0.020);
   GD_CHECK(stt[0].st_abs / stt[0].st_n < 0.0145 && stt[1].st_abs / stt[1].st_n < 0.014);
   /* the accelerometer's impact: closer heel strikes, steadier stride times than the gyroscope alone */

@@ -241,7 +241,7 @@ static void map_ref(footRef* M, const footRef* R0, const warped* W, double t0, d
   for (int q = 0; q < NTHR; q++)
     for (int k = 0; k < R0->nto; k++) M->to[q][k] = map_time(W, t0, rate, R0->to[q][k]);
   M->lift = map_time(W, t0, rate, R0->lift), M->land = map_time(W, t0, rate, R0->land);
-  M->first_land = map_time(W, t0, rate, R0->first_land);
+  M->first_land = map_time(W, t0, rate, R0->first_land), M->last_lift = map_time(W, t0, rate, R0->last_lift);
 }
 
 /* percentiles of a pool of values */
@@ -262,7 +262,8 @@ static void score_trial(result* res, pool* peaks, pool* valleys, const gdGaitRes
   for (int s = 0; s < 2; s++) {
     if (R[s].nsw < 2) continue;
     double mhs[MAXREF], mto[MAXREF], mto30[MAXREF];
-    score(&res->hs, r, s, GD_EVENT_HS, R[s].hs, R[s].nhs, R[s].lift + 0.05 * S, R[s].land - 0.15 * S, 0.2 * S, mhs);
+    double term;
+    score_hs(&res->hs, r, s, &R[s], 0.05 * S, 0.15 * S, 0.2 * S, mhs, &term);
     score(&res->to, r, s, GD_EVENT_TO, R[s].to[0], R[s].nto, R[s].first_land, R[s].land, 0.3 * S, mto);
     score(&res->to30, r, s, GD_EVENT_TO, R[s].to[3], R[s].nto, R[s].first_land, R[s].land, 0.3 * S, mto30);
     for (int k = 0; k < R[s].nhs && getenv("GD_ROBUST_VERBOSE"); k++) {
@@ -315,8 +316,7 @@ static void check_xform(const xform* X, const result res[NVAR], const refcheck* 
     const result* R = &res[v];
     double hs = mean_abs(&R->hs), st = R->st_abs / (R->st_n ? R->st_n : 1), tosd = sd(&R->to);
     if (X->tier == 0) {
-      /* thigh + shank: the young walks' one extra heel strike, in the air before a slow final landing */
-      GD_CHECK_MSG(R->hs.missed == 0 && R->hs.extra <= (v == 0 ? 1 : 0), "%s, variant %d: HS missed %d, extra %d",
+      GD_CHECK_MSG(R->hs.missed == 0 && R->hs.extra == 0, "%s, variant %d: HS missed %d, extra %d",
                    nm, v, R->hs.missed, R->hs.extra);
       GD_CHECK_MSG(R->to.missed == 0 && R->to.extra == 0, "%s, variant %d: TO missed %d, extra %d", nm, v,
                    R->to.missed, R->to.extra);
