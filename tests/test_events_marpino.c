@@ -108,6 +108,19 @@ static void hat3(double own[2][3], const tomSummary* ab, const tomSummary* ac, c
   }
 }
 
+/* the three-cornered hat's differences of heel strikes a (gyroscope), b (pressure), c (a third
+ * timing) of one foot's contacts, and of the stride times between consecutive contacts */
+static void hat_add(tomStats ev[3], tomStats stride[3], int foot, const double* a, const double* b, const double* c,
+                    int n) {
+  for (int k = 0; k < n; k++) {
+    if (isnan(a[k]) || isnan(b[k]) || isnan(c[k])) continue;
+    tom_add(&ev[0], foot, a[k] - b[k]), tom_add(&ev[1], foot, a[k] - c[k]), tom_add(&ev[2], foot, b[k] - c[k]);
+    if (k + 1 == n || isnan(a[k + 1]) || isnan(b[k + 1]) || isnan(c[k + 1])) continue;
+    double ta = a[k + 1] - a[k], tb = b[k + 1] - b[k], tc = c[k + 1] - c[k];
+    tom_add(&stride[0], foot, ta - tb), tom_add(&stride[1], foot, ta - tc), tom_add(&stride[2], foot, tb - tc);
+  }
+}
+
 static void print_stats(const char* what, const stats* s) {
   printf("  %s: n %d, mean |error| %.1f ms, bias %+.1f ms, SD %.1f ms, missed %d, extra %d\n", what, s->n,
          1e3 * mean_abs(s), 1e3 * bias(s), 1e3 * sd(s), s->missed, s->extra);
@@ -137,7 +150,7 @@ int main(void) {
   stats to_vs_foot = {0}; /* shank-only TO minus the foot rules' TO of the same contact */
   /* heel strikes by three sensors at the same contacts, grouped by foot: [the shank accelerometer's
    * impact peak, the foot IMU's heel strike][gyroscope − pressure, gyroscope − third, pressure − third] */
-  static tomStats hs_hat[2][3];
+  static tomStats hs_hat[2][3], st_hat[2][3]; /* the same for the stride times between them */
   static tomStats term_hs[NVAR]; /* the termination contact's heel strike from the final landing */
   /* toe-off markers (to_markers.h) of thigh + shank [0] and shank only [1] against the toe release at
    * each threshold [0..NTHR) and the foot IMU's toe-off [NTHR], grouped by foot */
@@ -223,23 +236,17 @@ int main(void) {
         merge(&hs[v], &f);
         int foot = (int)tr * 2 + s;
         for (int k = 0; k < R->nhs && v == 1; k++) shank_hs[s][k] = mhs[k];
-        for (int k = 0; k < R->nhs && v == 3; k++) { /* the foot IMU as the third sensor */
-          if (isnan(mhs[k]) || isnan(shank_hs[s][k]) || isnan(R->hs[k])) continue;
-          tom_add(&hs_hat[1][0], foot, shank_hs[s][k] - R->hs[k]);
-          tom_add(&hs_hat[1][1], foot, shank_hs[s][k] - mhs[k]);
-          tom_add(&hs_hat[1][2], foot, R->hs[k] - mhs[k]);
-        }
+        if (v == 3) hat_add(hs_hat[1], st_hat[1], foot, shank_hs[s], R->hs, mhs, R->nhs); /* the foot IMU third */
         if (v == 1 && f.n) {
-          double lag = 0;
+          double lag = 0, imp[MAXREF];
           int nl = 0;
           for (int k = 0; k < R->nhs; k++) {
+            imp[k] = NAN;
             if (isnan(mhs[k]) || isnan(R->hs[k])) continue;
             double l = impact_peak_lag(rec.acc[s][GD_SHANK], r.n, r.t0, r.rate_hz, mhs[k]);
-            lag += l, nl++;
-            tom_add(&hs_hat[0][0], foot, mhs[k] - R->hs[k]);
-            tom_add(&hs_hat[0][1], foot, -l);
-            tom_add(&hs_hat[0][2], foot, R->hs[k] - (mhs[k] + l));
+            lag += l, nl++, imp[k] = mhs[k] + l;
           }
+          hat_add(hs_hat[0], st_hat[0], foot, mhs, R->hs, imp, R->nhs); /* the shank accelerometer third */
           off_pr[nfoot] = f.sum / f.n, off_acc[nfoot] = lag / nl, nfoot++;
           floor_sum += fabs(f.sum), floor_n += f.n;
         }
@@ -360,11 +367,19 @@ int main(void) {
   static const char* const hat_name[2] = {"shank accelerometer's impact peak", "foot IMU's heel strike (foot rules)"};
   for (int h = 0; h < 2; h++) {
     tomSummary ab = tom_summary(&hs_hat[h][0]), ac = tom_summary(&hs_hat[h][1]), bc = tom_summary(&hs_hat[h][2]);
-    double x[2][3];
+    double x[2][3], y[2][3];
     hat3(x, &ab, &ac, &bc);
     printf("  shank gyroscope (shank only) %5.1f (%4.1f) | heel pressure onset %5.1f (%4.1f) | %s %5.1f (%4.1f); "
            "n %d\n", 1e3 * x[0][0], 1e3 * x[1][0], 1e3 * x[0][1], 1e3 * x[1][1], hat_name[h], 1e3 * x[0][2],
            1e3 * x[1][2], ab.n);
+    tomSummary sab = tom_summary(&st_hat[h][0]), sac = tom_summary(&st_hat[h][1]), sbc = tom_summary(&st_hat[h][2]);
+    hat3(y, &sab, &sac, &sbc);
+    printf("    their stride times: own SD %5.1f (%4.1f) | %5.1f (%4.1f) | %5.1f (%4.1f); n %d\n", 1e3 * y[0][0],
+           1e3 * y[1][0], 1e3 * y[0][1], 1e3 * y[1][1], 1e3 * y[0][2], 1e3 * y[1][2], sab.n);
+    /* today: the pressure's stride times scatter 21.7 / 17.3 ms, the gyroscope's 11.5 / 2.7 ms */
+    GD_CHECK_MSG(sab.n >= 95 && y[0][1] > 1.5 * y[0][0] && y[0][1] > 0.015,
+                 "stride-time hat with the %s: gyroscope %.1f ms, pressure %.1f ms", hat_name[h], 1e3 * y[0][0],
+                 1e3 * y[0][1]);
     /* today: the gyroscope's own SD 9.6 / 11.3 ms, the pressure's 26.8 / 20.0 ms */
     GD_CHECK_MSG(ab.n >= 130 && x[0][0] < 0.0135 && x[0][1] > 1.5 * x[0][0],
                  "heel-strike hat with the %s: gyroscope %.1f ms, pressure %.1f ms", hat_name[h], 1e3 * x[0][0],
