@@ -119,6 +119,7 @@ static void compare(const char* path, int skip_mid, int skip_end) {
   int nonfinite = 0;
   layout(dst, off, ref, skip_mid, skip_end);
   GD_CHECK(gdi_fcsv_open(&fc, path, 1) == GD_OK);
+  fc.sequential = 1;
   GD_CHECK(gdi_fcsv_read(&fc, dst, off, ref, 2, &nref, &nonfinite, NULL, NULL) == GD_OK);
   gdi_fcsv_close(&fc);
   static const size_t bytes[] = {1, 2, 3, 5, 7, 13, 64, 333, 4096, 0};

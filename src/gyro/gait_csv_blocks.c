@@ -16,6 +16,7 @@
  * is allocated by a worker (the allocation counters of src/io/alloc.c are
  * the caller's). */
 #define _XOPEN_SOURCE 700 /* pread, sysconf */
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <string.h>
@@ -219,11 +220,12 @@ static size_t thread_count(int want) {
   return cpus < 1 ? 1 : cpus > MAX_THREADS ? MAX_THREADS : (size_t)cpus;
 }
 
-/* the block size: about cap rows of the first block's length */
-static size_t block_size(const gdiFastCsv* fc, size_t cap) {
+/* the block size: about cap rows of the first block's length, at most 1/200 of the data (the
+ * progress is reported block by block, every 1/200 of the file as gd_csv_read reports it) */
+static size_t block_size(const gdiFastCsv* fc, size_t cap, long long data_bytes) {
   if (fc->block_bytes) return fc->block_bytes;
-  double b = 0.9 * fc->per_row * (double)cap;
-  return b < 4096.0 ? 4096 : b > (double)GDI_FCSV_BLOCK ? GDI_FCSV_BLOCK : (size_t)b;
+  double b = fmin(0.9 * fc->per_row * (double)cap, (double)data_bytes / 200.0);
+  return b < 512.0 ? 512 : b > (double)GDI_FCSV_BLOCK ? GDI_FCSV_BLOCK : (size_t)b;
 }
 
 static gdStatus run(pool* P, size_t threads, gdiFcsvGroup* groups, gdiFcsvSink sink, void* sink_user, size_t* total,
@@ -268,7 +270,7 @@ gdStatus gdi_fcsv_stream_blocks(gdiFastCsv* fc, const int* dst, const size_t* of
   P->fc = fc, P->fd = fd, P->dst = dst, P->off = off, P->groups = groups, P->ngroups = ngroups;
   P->cap = chunk_rows, P->ncols = fc->hdr->ncols;
   P->data0 = fc->data_offset, P->size = (long long)sb.st_size;
-  P->bsize = block_size(fc, chunk_rows);
+  P->bsize = block_size(fc, chunk_rows, P->size - P->data0);
   P->bufcap = 1 + P->bsize + GDI_FCSV_BLOCK;
   P->nblocks = P->size > P->data0 ? (size_t)((P->size - P->data0 + (long long)P->bsize - 1) / (long long)P->bsize) : 0;
   size_t threads = thread_count(fc->threads), total = 0;

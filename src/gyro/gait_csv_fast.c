@@ -378,8 +378,9 @@ gdStatus gdi_fcsv_stream(gdiFastCsv* fc, const int* dst, const size_t* off, gdiF
                          size_t chunk_rows, gdiFcsvSink sink, void* sink_user, size_t* nrows, gdProgressFn progress,
                          void* progress_user) {
   int taken = 0;
-  gdStatus st = gdi_fcsv_stream_blocks(fc, dst, off, groups, ngroups, chunk_rows, sink, sink_user, nrows, progress,
-                                       progress_user, &taken);
+  gdStatus st = fc->sequential ? GD_OK
+                               : gdi_fcsv_stream_blocks(fc, dst, off, groups, ngroups, chunk_rows, sink, sink_user,
+                                                        nrows, progress, progress_user, &taken);
   if (taken) return st;
   st = read_rows(fc, dst, off, groups, ngroups, chunk_rows, sink, sink_user, nrows, progress, progress_user);
   for (size_t k = 0; k < ngroups; k++) gdi_free(groups[k].v), groups[k].v = NULL;
@@ -396,10 +397,40 @@ gdStatus gdi_fcsv_rewind(gdiFastCsv* fc) {
   return ferror(fc->f) ? unsupported(fc, "read error") : GD_OK;
 }
 
+/* gdi_fcsv_read through the blocks: each chunk appended to the arrays of out */
+typedef struct appendRows {
+  gdiFcsvGroup* out;
+  const gdiFcsvGroup* in;
+  size_t ngroups, n, cap, first_cap;
+} appendRows;
+
+static gdStatus append_rows(void* user, size_t m) {
+  appendRows* A = user;
+  if (A->n + m > A->cap) {
+    size_t cap = A->cap ? A->cap + A->cap / 2 + m : A->first_cap + m;
+    gdStatus st = grow(A->out, A->ngroups, cap);
+    if (st != GD_OK && !A->cap && cap > 65536) st = grow(A->out, A->ngroups, cap = 65536 + m); /* the guess too large */
+    if (st != GD_OK) return st;
+    A->cap = cap;
+  }
+  for (size_t k = 0; k < A->ngroups; k++)
+    memcpy(A->out[k].v + A->n * A->out[k].stride, A->in[k].v, m * A->out[k].stride * sizeof(double));
+  A->n += m;
+  return GD_OK;
+}
+
 gdStatus gdi_fcsv_read(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
                        size_t* nrows, int* nonfinite, gdProgressFn progress, void* progress_user) {
   size_t n = 0;
-  gdStatus st = read_rows(fc, dst, off, groups, ngroups, fc->rows_est, NULL, NULL, &n, progress, progress_user);
+  int taken = 0;
+  gdStatus st = GD_OK;
+  if (!fc->sequential && ngroups <= GDI_FCSV_GROUPS) {
+    gdiFcsvGroup in[GDI_FCSV_GROUPS];
+    for (size_t k = 0; k < ngroups; k++) in[k] = (gdiFcsvGroup){groups[k].stride, NULL}, groups[k].v = NULL;
+    appendRows A = {groups, in, ngroups, 0, 0, fc->rows_est};
+    st = gdi_fcsv_stream_blocks(fc, dst, off, in, ngroups, 4096, append_rows, &A, &n, progress, progress_user, &taken);
+  }
+  if (!taken) st = read_rows(fc, dst, off, groups, ngroups, fc->rows_est, NULL, NULL, &n, progress, progress_user);
   if (st != GD_OK) {
     for (size_t k = 0; k < ngroups; k++) gdi_free(groups[k].v), groups[k].v = NULL;
     return st;

@@ -48,6 +48,8 @@ typedef struct gdiFastCsv {
   double per_row;     /* bytes per data row in the first block */
   int threads;        /* gdi_fcsv_stream's threads: 0 (gdi_fcsv_open's) the online CPUs, at most 4; n > 0: n */
   size_t block_bytes; /* gdi_fcsv_stream's blocks: 0 (gdi_fcsv_open's) about chunk_rows rows; n > 0: n bytes */
+  int sequential;     /* 1: gdi_fcsv_read and gdi_fcsv_stream read in one thread, block after block,
+                         without gdi_fcsv_stream_blocks (0, gdi_fcsv_open's: through it) */
   double progress_lo, progress_hi; /* the fraction of the file read is reported as lo + (hi − lo)·f
                                       (0, 1 from gdi_fcsv_open; a caller reading the file several
                                       times gives each reading its share) */
@@ -68,7 +70,9 @@ gdStatus gdi_fcsv_open(gdiFastCsv* fc, const char* path, int header_rows);
  * a field was NaN, Inf or empty (0: every value finite). progress (nullable)
  * gets the fraction of the file read, stage "reading", every 1/200 of it as
  * gd_csv_read reports it (the final 1 is the caller's, once the recording is
- * built: a file left to the table reader then shows one bar). GD_ERR_NOMEM,
+ * built: a file left to the table reader then shows one bar). A regular file
+ * is parsed in blocks by fc->threads threads (gdi_fcsv_stream_blocks), the
+ * chunks appended to the arrays in the file's order. GD_ERR_NOMEM,
  * GD_ERR_UNSUPPORTED (fc->why); on error the arrays are freed. */
 gdStatus gdi_fcsv_read(gdiFastCsv* fc, const int* dst, const size_t* off, gdiFcsvGroup* groups, size_t ngroups,
                        size_t* nrows, int* nonfinite, gdProgressFn progress, void* progress_user);

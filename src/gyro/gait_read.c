@@ -938,6 +938,7 @@ static gdStatus read_csv_fast(gdGaitRecording* rec, const char* path, const gdSe
                               const gdGaitReadOptions* o, char* why, size_t why_sz) {
   gdiFastCsv fc;
   gdStatus st = gdi_fcsv_open(&fc, path, map && map->header_rows > 0 ? map->header_rows : 1);
+  fc.threads = o->threads;
   size_t nc = fc.hdr ? fc.hdr->ncols : 0, ng = 0, ngrp = 0, n = 0;
   gyroCol* gc = gdi_calloc(nc + (map ? 6 * map->nsensors : 0) + 1, sizeof *gc);
   int* dst = gdi_malloc((nc + 1) * sizeof *dst);

@@ -61,8 +61,7 @@ typedef struct gdGaitReadOptions {
   gdProgressFn progress; /* CSV: the fraction of the file read (stage "reading", as
                             gdCsvOptions.progress); .sto: not reported. NULL (default): none */
   void* progress_user;   /* passed to progress */
-  int threads;           /* threads that parse a CSV that gd_gait_read_analyze_csv reads from
-                            the file (64 MB or more; docs/gyro.md section 5.1): 0 (default)
+  int threads;           /* threads that parse a CSV (docs/gyro.md section 5.1): 0 (default)
                             one per online CPU, at most 4; n > 0: n (1: the calling thread
                             only); the result is the same bit for bit */
 } gdGaitReadOptions;
