@@ -50,7 +50,7 @@ static const char* gd_fuzz_put(const char* name, const uint8_t* data, size_t siz
 }
 
 /* the read options from the first byte; sto: bits 6-7 as described above */
-static gdGaitReadOptions gd_fuzz_gyro_options(uint8_t b, int sto) {
+static inline gdGaitReadOptions gd_fuzz_gyro_options(uint8_t b, int sto) {
   static const double min_dur[4] = {2.0, 0.0, 0.05, 0.5};
   static const double max_gap[4] = {0.1, 0.0, 1.0, 0.02};
   gdGaitReadOptions o = gd_gait_read_default_options;
@@ -63,7 +63,7 @@ static gdGaitReadOptions gd_fuzz_gyro_options(uint8_t b, int sto) {
 }
 
 /* a failed read: a message naming the file, nothing left in the recording */
-static void gd_fuzz_gyro_check_failure(const gdGaitRecording* rec, const char* path, const char* err) {
+static inline void gd_fuzz_gyro_check_failure(const gdGaitRecording* rec, const char* path, const char* err) {
   if (!err[0] || !strstr(err, path)) fprintf(stderr, "message without the file: '%s'\n", err);
   GD_FUZZ_REQUIRE(err[0] != '\0');
   GD_FUZZ_REQUIRE(strstr(err, path) != NULL);
@@ -72,7 +72,7 @@ static void gd_fuzz_gyro_check_failure(const gdGaitRecording* rec, const char* p
 }
 
 /* a recording read: its invariants (gait.h) */
-static void gd_fuzz_gyro_check(const gdGaitRecording* rec, const gdGaitReadOptions* o) {
+static inline void gd_fuzz_gyro_check(const gdGaitRecording* rec, const gdGaitReadOptions* o) {
   const gdGaitInput* in = &rec->in;
   GD_FUZZ_REQUIRE(in->n > 0);
   GD_FUZZ_REQUIRE(isfinite(in->rate_hz) && in->rate_hz > 0);
@@ -135,7 +135,7 @@ static void gd_fuzz_gyro_check(const gdGaitRecording* rec, const gdGaitReadOptio
 }
 
 /* two readings of the same bytes are the same recording */
-static void gd_fuzz_gyro_same(const gdGaitRecording* a, const gdGaitRecording* b) {
+static inline void gd_fuzz_gyro_same(const gdGaitRecording* a, const gdGaitRecording* b) {
   GD_FUZZ_REQUIRE(a->in.n == b->in.n && a->rows == b->rows && a->resampled == b->resampled);
   GD_FUZZ_REQUIRE(a->in.t0 == b->in.t0 && a->in.rate_hz == b->in.rate_hz);
   GD_FUZZ_REQUIRE(a->in.axis_given == b->in.axis_given);
@@ -155,7 +155,7 @@ static void gd_fuzz_gyro_same(const gdGaitRecording* a, const gdGaitRecording* b
 
 /* the whole round for one file: read, check, read again through
  * gd_gait_read (by extension), compare, probe the header */
-static void gd_fuzz_gyro_run(const char* path, const gdGaitReadOptions* o, int sto) {
+static inline void gd_fuzz_gyro_run(const char* path, const gdGaitReadOptions* o, int sto) {
   gdGaitRecording rec, again;
   char err[1024] = "", err2[1024] = "";
   memset(&rec, 0xA5, sizeof rec); /* overwritten whatever it held */
