@@ -38,7 +38,8 @@ static void help(FILE* f) {
   fprintf(f,
           "usage: gaitdyn gyro IN.csv -o STRIDES.csv [--events EVENTS.csv] [--json SUMMARY.json]\n"
           "                    [--thigh-length M --shank-length M | --height M]\n"
-          "                    [--axis x|y|z [--flip]] [--rate HZ] [--map MAP.json] [--hs-impact] [-q]\n"
+          "                    [--axis x|y|z [--flip]] [--rate HZ] [--map MAP.json] [--hs-impact]\n"
+          "                    [--threads N] [-q]\n"
           "       gaitdyn gyro --map XSENS.json DIR|FILE... -o STRIDES.csv [options]\n\n"
           "Gait events (heel strike HS, toe-off TO, mid-swing MS), temporal parameters and\n"
           "stride length/velocity from shank (and thigh) gyroscopes of one or both legs;\n"
@@ -93,8 +94,10 @@ static void help(FILE* f) {
           "                        Off by default: shown on young walkers only. Legs with a foot\n"
           "                        gyroscope (events from the foot) or no shank accelerometer\n"
           "                        are unchanged (a note on stderr says so when no leg is)\n"
+          "  --threads N           threads that parse a CSV (default: one per CPU, at most 4;\n"
+          "                        1: this one only); the results are the same\n"
           "  -q, --quiet           no progress bar (drawn on stderr, when it is a terminal,\n"
-          "                        while a CSV is read: 24 h at 100 Hz take about 14 s)\n\n"
+          "                        while a CSV is read: 24 h at 100 Hz take about 3 s on 2 CPUs)\n\n"
           "output columns (STRIDES.csv):\n"
           "  side, hs_s, to_s, next_hs_s, stride_time_s, stance_s, swing_s, stance_pct, swing_pct,\n"
           "  cadence_steps_min, step_time_s, double_support_s, double_support_pct, stride_length_m,\n"
@@ -197,6 +200,7 @@ int gd_cmd_gyro(int argc, char** argv) {
   size_t nin = 0;
   double lt = NAN, ls = NAN, height = NAN, rate = NAN;
   int axis = -1, flip = 0, quiet = 0, hs_impact = 0;
+  long threads = 0;
 
   /* arguments */
   for (int i = 1; i < argc; i++) {
@@ -248,6 +252,10 @@ int gd_cmd_gyro(int argc, char** argv) {
       axis = v[0] - 'x';
     } else if (!strcmp(a, "--flip")) {
       flip = 1;
+    } else if (!strcmp(a, "--threads")) {
+      NEED_VALUE();
+      if (!gd_args_whole(v, 1, 64, &threads))
+        return gd_args_usage("%s: --threads: expected a whole number from 1 to 64, got '%s'\n", CMD, v);
     } else if (!strcmp(a, "--hs-impact")) {
       hs_impact = 1;
     } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
@@ -288,6 +296,7 @@ int gd_cmd_gyro(int argc, char** argv) {
   ro.axis = axis;
   ro.flip = flip;
   ro.max_gap_s = MAX_GAP_S;
+  ro.threads = (int)threads;
   if (gd_cli_progress_wanted(quiet)) ro.progress = gd_cli_progress_bar;
   gdGaitRecording rec;
   gdSensorMap map;
