@@ -52,6 +52,27 @@ int main(void) {
   GD_CHECK(strstr(buf, "rgb(100%,100%,100%)") != NULL || strstr(buf, "#ffffff") != NULL ||
            strstr(buf, "rgb(255,255,255)") != NULL);
 
+  /* points: each drawn as the legend's glyph (text, one <use> of a glyph per point in the SVG) up to
+   * 20 000 in a run, as dots beyond (a day's strides: drawing 130 000 glyphs took seconds) */
+  enum { NP = 30000 };
+  static double px[NP], py[NP];
+  for (int i = 0; i < NP; i++) px[i] = i, py[i] = sin(i / 500.0);
+  for (int k = 0; k < 2; k++) {
+    size_t np = k ? NP : 300;
+    gdPlotSeries ps = {px, py, NULL, np, "strides", GD_LINE_POINTS, 0};
+    gdPlot pp = {"Points", "stride", "value", &ps, 1, NAN, NAN, NAN, NAN, NULL, 0, NULL, 0, 0};
+    snprintf(path, sizeof path, "%s/test_plot_points.svg", GD_TEST_TMPDIR);
+    GD_CHECK_MSG(gd_plot_write(&pp, path, err, sizeof err) == GD_OK, "%s", err);
+    f = fopen(path, "rb");
+    static char big[1 << 24];
+    size_t nb = f ? fread(big, 1, sizeof big - 1, f) : 0;
+    if (f) fclose(f);
+    big[nb] = 0;
+    size_t uses = 0;
+    for (const char* q = big; (q = strstr(q, "<use")) != NULL; q++) uses++;
+    GD_CHECK_MSG(k ? uses < 1000 : uses >= np, "%zu points: %zu glyphs drawn", np, uses);
+  }
+
   /* bad descriptions: unknown extension, no finite data; nothing written */
   snprintf(path, sizeof path, "%s/test_plot.bmp", GD_TEST_TMPDIR);
   GD_CHECK(gd_plot_write(&p, path, err, sizeof err) == GD_ERR_ARG);

@@ -47,6 +47,13 @@ static void range_of(const double* v, const double* sd, size_t n, double* lo, do
   }
 }
 
+/* points of a run drawn as the legend's glyph up to this many; more as dots
+ * (plpoin code -1: a vector point): a glyph goes through the text renderer
+ * (pango), ~10 µs a point, and a day's recording has 130 000 strides and
+ * 390 000 events (`gaitdyn analyze` on 24 h: 16.8 s, 5.9 s with dots); that
+ * many points read as a band, not as glyphs */
+#define GLYPH_POINTS_MAX 20000
+
 /* draw the finite runs of (x, y) as polylines, or as points */
 static void draw_runs(const double* x, const double* y, size_t n, gdLineStyle style) {
   size_t i = 0;
@@ -55,7 +62,9 @@ static void draw_runs(const double* x, const double* y, size_t n, gdLineStyle st
     size_t j = i;
     while (j < n && isfinite(x[j]) && isfinite(y[j])) j++;
     if (j > i) {
-      if (style == GD_LINE_POINTS)
+      if (style == GD_LINE_POINTS && j - i > GLYPH_POINTS_MAX)
+        plpoin((PLINT)(j - i), x + i, y + i, -1);
+      else if (style == GD_LINE_POINTS)
         plstring((PLINT)(j - i), x + i, y + i, "#(728)"); /* the legend's glyph */
       else if (j - i > 1)
         plline((PLINT)(j - i), x + i, y + i);
