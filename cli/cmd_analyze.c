@@ -73,6 +73,8 @@ static void help(FILE* f) {
           "                       accelerometer (as gaitdyn gyro --hs-impact: docs/gyro.md 4.2,\n"
           "                       stride time 13.6 -> 10.1 ms mean |error| on 19 real walks);\n"
           "                       a note says when no input had a shank accelerometer\n"
+          "  --threads N          threads that parse a gyroscope CSV (default one per CPU, at\n"
+          "                       most 4; 1: this one only); the results are the same\n"
           "  --cutoff HZ          zero-lag low-pass of the angles (and of markers and forces for\n"
           "                       the whole-cycle kinetics), 0 = off (default 6)\n"
           "  --age-group G        strength table age group: 18-25 (default), 55-65, 65+\n"
@@ -319,6 +321,13 @@ int gd_cmd_analyze(int argc, char** argv) {
       synth |= 2;
     } else if (!strcmp(a, "--hs-impact")) {
       s.hs_impact = 1;
+    } else if ((v = gd_args_value(argc, argv, &i, "--threads", NULL))) {
+      long n;
+      if (!gd_args_whole(v, 1, 64, &n)) {
+        free(inputs);
+        return gd_args_usage("gaitdyn analyze: --threads '%s': expected a whole number from 1 to 64\n", v);
+      }
+      s.threads = (int)n;
     } else if (!strcmp(a, "--no-report")) {
       report = 0;
     } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {

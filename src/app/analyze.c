@@ -38,6 +38,7 @@ const gdAnalyzeSettings gd_analyze_default_settings = {
     .normative_path = NULL, /* $GAITDYN_NORMATIVE, else the installed Schwartz 2008 data */
     .map_path = NULL,  /* inputs recognised by their columns */
     .hs_impact = 0,    /* heel strikes from the gyroscopes alone */
+    .threads = 0,      /* CSV parsing threads: one per CPU */
 };
 /* --------------------------------------------------------- one leg */
 

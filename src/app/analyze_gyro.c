@@ -304,6 +304,7 @@ gdStatus gdi_gyro_run_file(const gdModel* m, const char* path, const char* dir, 
   cJSON* root = NULL;
   /* reading a long CSV is most of the time: its progress is the input's */
   gdGaitReadOptions ro = gd_gait_read_default_options;
+  ro.threads = q->s->threads;
   if (q->s->progress) {
     ro.progress = slice_progress;
     ro.progress_user = (void*)q;

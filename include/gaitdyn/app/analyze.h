@@ -79,12 +79,15 @@ typedef struct gdAnalyzeSettings {
                                  10.1 ms mean |error| on 19 real walks); 0 (default): the gyroscopes
                                  alone. Other inputs are unchanged (gdAnalyzeSummary says where it
                                  applied) */
+  int threads;                /* threads that parse a gyroscope CSV (gdGaitReadOptions.threads):
+                                 0 (default) one per online CPU, at most 4; 1: the calling thread
+                                 only (e.g. one process per CPU); the results are the same */
 } gdAnalyzeSettings;
 
 /* trial defaults; young male 75 kg 1.75 m; speeds 0.8/1.2/1.6 m/s; 12 strides;
  * no motor; swing window; no progress; the input's own forces; mass from the
  * file or the subject; the default normative data; no sensor map; heel
- * strikes from the gyroscopes alone */
+ * strikes from the gyroscopes alone; CSV parsing threads per CPU */
 GD_API extern const gdAnalyzeSettings gd_analyze_default_settings;
 
 /* What one gd_analyze call did (for the caller's message). */
