@@ -152,15 +152,27 @@ typedef struct gdGaitResult { double* w[2][3]; int event_segment[2]; size_t n; d
   double rate_hz; gdEvent* ev; size_t nev; gdStride* st; size_t nst; gdTemporal* tp;
   double* net_rot; int nbout; size_t n_turn; double still_s; ...; } gdGaitResult;
 gdStatus gd_gait_analyze(gdGaitResult* r, const gdGaitInput* in, const gdGaitSettings* s);
+typedef struct gdGaitAcc { const double* acc[2][3]; } gdGaitAcc;
+gdStatus gd_gait_analyze_acc(gdGaitResult* r, const gdGaitInput* in, const gdGaitAcc* acc,
+                             const gdGaitSettings* s);
 void gd_gait_free(gdGaitResult* r);
 typedef struct gdGaitReadOptions { double rate_hz; int axis; int flip; double max_gap_s;
-  double min_duration_s; ...; } gdGaitReadOptions;
+  double min_duration_s; int threads; ...; } gdGaitReadOptions;
 extern const gdGaitReadOptions gd_gait_read_default_options;
-typedef struct gdGaitRecording { gdGaitInput in; size_t rows; int resampled; char note[]; ...; }
-  gdGaitRecording;
+typedef struct gdGaitRecording { gdGaitInput in; double* acc[2][3]; size_t rows; int resampled;
+  char note[]; ...; } gdGaitRecording;
 gdStatus gd_gait_read(gdGaitRecording* rec, const char* path, const gdGaitReadOptions* opt,
                       char* err, size_t err_sz);
 void gd_gait_recording_free(gdGaitRecording* rec);
+typedef struct gdSensorMap { ...; } gdSensorMap;
+gdStatus gd_gait_map_read(const char* path, gdSensorMap* m, char* err, size_t err_sz);
+gdStatus gd_gait_read_map(gdGaitRecording* rec, const char* const* paths, size_t npaths,
+                          const gdSensorMap* map, const gdGaitReadOptions* opt, char* err,
+                          size_t err_sz);
+gdStatus gd_gait_read_analyze_csv(gdGaitResult* r, gdGaitRecording* rec, const char* path,
+                                  const gdSensorMap* map, const gdGaitReadOptions* opt,
+                                  const gdGaitSettings* s, int* analysed, char* err,
+                                  size_t err_sz);
 
 /* core/control.h, io/controller_json.h, core/filter.h */
 typedef double... gdReal;
@@ -244,8 +256,8 @@ typedef struct gdMvtSubject { gdMvtSex sex; gdMvtAgeGroup age; double mass; doub
   gdMvtSubject;
 #define GD_ANALYZE_MAX_SPEEDS ...
 typedef struct gdAnalyzeSettings { gdTrialSettings trial; gdMvtSubject subject; int n_speeds;
-  double speeds[]; int n_strides; const char* grf_path; double body_mass_kg; ...; }
-  gdAnalyzeSettings;
+  double speeds[]; int n_strides; const char* grf_path; double body_mass_kg;
+  const char* map_path; int hs_impact; int threads; ...; } gdAnalyzeSettings;
 extern const gdAnalyzeSettings gd_analyze_default_settings;
 typedef struct gdAnalyzeSummary { int synthetic; int n_inputs; int n_gyro_inputs;
   int n_strides[2]; double knee_peak_torque; int n_kinetics; int n_clean_strides[2];
@@ -271,6 +283,7 @@ SOURCE = r"""
 #include "gaitdyn/trial/simulate.h"
 #include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/gyro/gait_read.h"
+#include "gaitdyn/gyro/gait_map.h"
 #include "gaitdyn/app/analyze.h"
 #include "gaitdyn/core/control.h"
 #include "gaitdyn/core/filter.h"

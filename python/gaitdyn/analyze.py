@@ -10,7 +10,8 @@ _AGES = {"18-25": "GD_MVT_AGE_18_25", "55-65": "GD_MVT_AGE_55_65", "65+": "GD_MV
 
 
 def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_group=None,
-            cutoff_hz=None, grf=None, speeds=None, strides=None):
+            cutoff_hz=None, grf=None, speeds=None, strides=None, map=None, hs_impact=False,
+            threads=None):
     """Analyse input files into the results directory out_dir (gd_analyze;
     what `gaitdyn analyze INPUT... -o out_dir --no-report` writes:
     summary.json, timeseries.csv, cycle.csv, events.csv, strides.csv,
@@ -23,7 +24,11 @@ def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_g
     ("male"/"female"), age_group ("18-25", "55-65", "65+"): the strength
     subject, and mass the whole-cycle kinetics' body mass. cutoff_hz: angle
     low-pass, Hz (default 6). grf: a ground reaction force file for every
-    input. speeds (m/s) and strides: the synthetic trial.
+    input. speeds (m/s) and strides: the synthetic trial. map: a sensor map
+    (MAP.json) through which every input is read as a gyroscope recording;
+    hs_impact: heel strikes timed by the shank accelerometers' impact;
+    threads: threads that parse a gyroscope CSV (as `gaitdyn analyze --map,
+    --hs-impact, --threads`).
 
     Returns a dict: the call's summary (synthetic, n_inputs, n_gyro_inputs,
     n_strides {left, right}, knee_peak_torque_Nm, n_kinetics,
@@ -58,6 +63,14 @@ def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_g
             s.speeds[i] = float(v)
     if strides is not None:
         s.n_strides = int(strides)
+    if map is not None:
+        keep.append(ffi.new("char[]", path_bytes(map)))
+        s.map_path = keep[-1]
+    s.hs_impact = 1 if hs_impact else 0
+    if threads is not None:
+        if int(threads) != threads or not 1 <= threads <= 64:
+            raise ArgumentError(f"threads: expected a whole number from 1 to 64, got {threads!r}")
+        s.threads = int(threads)
     if model is None:
         model = Model.from_anthropometry(
             mass=75.0 if mass is None else mass, height=1.75 if height is None else height,

@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Gyroscope gait analysis (include/gaitdyn/gyro/gait.h, gait_read.h)."""
+import os
+
 import numpy as np
 
 from ._ffi import ArgumentError, check, defaults, errbuf, ffi, lib, path_bytes, text
@@ -48,14 +50,72 @@ def _from_arrays(sensors, rate, t0, keep):
     return inp
 
 
-def gyro(recording, rate=None, t0=0.0, as_pandas=None):
+def _read_map(map_path):
+    """A sensor map (gd_gait_map_read), checked."""
+    m, err = ffi.new("gdSensorMap*"), errbuf()
+    check(lib.gd_gait_map_read(path_bytes(map_path), m, err, len(err)), err)
+    return m
+
+
+def _analyze_file(recording, rate, map_path, hs_impact, threads):
+    """Read and analyse a recording file: the gdGaitResult."""
+    opt = defaults("gdGaitReadOptions", "gd_gait_read_default_options")
+    if rate:
+        opt.rate_hz = float(rate)
+    if threads is not None:
+        if int(threads) != threads or not 1 <= threads <= 64:
+            raise ArgumentError(f"threads: expected a whole number from 1 to 64, got {threads!r}")
+        opt.threads = int(threads)
+    m = _read_map(map_path) if map_path is not None else ffi.NULL
+    paths = [recording] if isinstance(recording, (str, bytes, os.PathLike)) else list(recording)
+    if not paths:
+        raise ArgumentError("recording: no file given")
+    rec = ffi.gc(ffi.new("gdGaitRecording*"), lib.gd_gait_recording_free)
+    res = ffi.gc(ffi.new("gdGaitResult*"), lib.gd_gait_free)
+    err = errbuf()
+    one = os.fsdecode(paths[0]).lower()
+    if len(paths) == 1 and not hs_impact and not one.endswith((".sto", ".mot")) and \
+            (map_path is None or not os.path.isdir(paths[0])):
+        # a CSV read and analysed in one: a long one in little memory (gd_gait_read_analyze_csv)
+        analysed = ffi.new("int*")
+        st = lib.gd_gait_read_analyze_csv(res, rec, path_bytes(paths[0]), m, opt, ffi.NULL, analysed,
+                                          err, len(err))
+        check(st, err if not analysed[0] else None, None if not analysed[0] else "gyroscope analysis")
+        return res
+    if m == ffi.NULL:
+        if len(paths) > 1:
+            raise ArgumentError("recording: several files are for an Xsens map (map=...)")
+        check(lib.gd_gait_read(rec, path_bytes(paths[0]), opt, err, len(err)), err)
+    else:
+        cp = [ffi.new("char[]", path_bytes(p)) for p in paths]
+        check(lib.gd_gait_read_map(rec, ffi.new("char*[]", cp), len(cp), m, opt, err, len(err)), err)
+    inp = ffi.addressof(rec, "in")
+    if hs_impact:
+        acc = ffi.new("gdGaitAcc*")
+        for i in range(2):
+            acc.acc[i][1] = rec.acc[i][1]  # the shanks' accelerometers
+        st = lib.gd_gait_analyze_acc(res, inp, acc, ffi.NULL)
+    else:
+        st = lib.gd_gait_analyze(res, inp, ffi.NULL)
+    check(st, None, "gyroscope analysis")
+    return res
+
+
+def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False, threads=None):
     """Gyroscope gait analysis (gd_gait_analyze): events, strides and
-    temporal parameters.
+    temporal parameters, as `gaitdyn gyro`.
 
     recording: a path (gyroscope CSV with {left,right}_{thigh,shank,foot}_
     gyr_{x,y,z}_{dps|rad_s} columns, or an OpenSim .sto of IMU angular
     velocities), or a dict {"left_shank": array, ...} of angular rates in
     rad/s (n x 1..3, uniform samples) with rate (Hz) and t0 (s).
+    map: a sensor map (MAP.json, docs/gyro.md section 4; examples/maps/) to
+    read a file with its own column names, scales and units; with an Xsens
+    map, recording is the directory of the exports or a list of them.
+    hs_impact: heel strikes timed by the shank accelerometers' impact (as
+    --hs-impact). threads: threads that parse a CSV (default one per CPU, at
+    most 4; the results are the same). A plain CSV is read and analysed in
+    one (a day's recording in little memory, gd_gait_read_analyze_csv).
 
     Returns a dict: events (time_s, index, type HS/TO/MS, side) and strides
     (side, event times s, stride/stance/swing s and %, cadence steps/min,
@@ -63,20 +123,14 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None):
     arrays, or pandas DataFrames when pandas is importable (as_pandas None)
     or as_pandas=True; n_bouts, n_turns, still_s (s) and rate_hz (Hz)."""
     keep = []
-    rec = None
     if isinstance(recording, dict):
+        if map is not None or hs_impact:
+            raise ArgumentError("map and hs_impact are for files (arrays are rates in rad/s)")
         inp = _from_arrays(recording, rate, t0, keep)
+        res = ffi.gc(ffi.new("gdGaitResult*"), lib.gd_gait_free)
+        check(lib.gd_gait_analyze(res, inp, ffi.NULL), None, "gyroscope analysis")
     else:
-        rec = ffi.gc(ffi.new("gdGaitRecording*"), lib.gd_gait_recording_free)
-        opt = defaults("gdGaitReadOptions", "gd_gait_read_default_options")
-        if rate:
-            opt.rate_hz = float(rate)
-        err = errbuf()
-        check(lib.gd_gait_read(rec, path_bytes(recording), opt, err, len(err)), err)
-        inp = ffi.addressof(rec, "in")
-    res = ffi.gc(ffi.new("gdGaitResult*"), lib.gd_gait_free)
-    st = lib.gd_gait_analyze(res, inp, ffi.NULL)
-    check(st, None, "gyroscope analysis")
+        res = _analyze_file(recording, rate, map, hs_impact, threads)
     out = {"events": _events(res), "strides": _strides(res), "n_bouts": res.nbout,
            "n_turns": res.n_turn, "still_s": res.still_s, "rate_hz": res.rate_hz}
     if as_pandas or as_pandas is None:

@@ -2,12 +2,13 @@
 """The Python API against analytic cases and against the gaitdyn command's
 outputs on the shared data (same code path: bit-identical numbers)."""
 import json
+import subprocess
 
 import numpy as np
 import pytest
 
 import gaitdyn
-from conftest import need
+from conftest import SRC, need
 
 DEG = np.pi / 180.0  # the library's GD_DEG (deg -> rad factor of gd_table_convert)
 
@@ -222,6 +223,76 @@ def test_gyro_equals_cli(data, cli, tmp_path):
     assert 0.9 < np.median(st["stride_time_s"]) < 1.3  # walking (the turn strides are longer)
 
 
+def _events_of(path):
+    return np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding="utf-8", comments="#")
+
+
+def _same_events(g, ref):
+    assert len(g["events"]) == len(ref) > 20
+    assert np.allclose(g["events"]["time_s"], ref["time_s"], atol=6e-5)  # CSV: 4 decimals
+    assert list(g["events"]["type"]) == list(ref["event"])
+    assert list(g["events"]["side"]) == list(ref["side"])
+
+
+def test_gyro_map_equals_cli(cli, tmp_path):
+    """The shipped gaitmap recording (two header rows, no time column, 204.8 Hz)
+    read through its sensor map, as `gaitdyn gyro --map`; and by gaitdyn.analyze(map=...)."""
+    rec = SRC / "data/examples/gaitmap-5047/imu_sample.csv"
+    m = SRC / "examples/maps/gaitmap.json"
+    cli("gyro", "--map", m, rec, "-o", tmp_path / "strides.csv", "--events", tmp_path / "events.csv")
+    g = gaitdyn.gyro(rec, map=m, as_pandas=False)
+    _same_events(g, _events_of(tmp_path / "events.csv"))
+    assert g["rate_hz"] == pytest.approx(204.8)
+    cli("analyze", "-q", "--no-report", "--map", m, rec, "-o", tmp_path / "cli")
+    gaitdyn.analyze([rec], tmp_path / "py", map=m)
+    for f in ("events.csv", "strides.csv"):
+        assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f
+
+
+def test_gyro_threads_and_hs_impact(data, cli, tmp_path):
+    """A Marpino walk through examples/maps/marpino.json without its foot IMUs
+    (each leg's events from its shank): 1 thread and the default give the
+    same events; hs_impact=True equals `--hs-impact` and moves heel strikes."""
+    rec = need(data / "marpino-walking-young/20180518_1.csv")
+    with open(SRC / "examples/maps/marpino.json") as f:
+        mj = json.load(f)
+    for s in ("left_foot", "right_foot"):
+        del mj["sensors"][s]
+    m = tmp_path / "shank.json"
+    m.write_text(json.dumps(mj))
+    a = gaitdyn.gyro(rec, map=m, threads=1, as_pandas=False)
+    b = gaitdyn.gyro(rec, map=m, as_pandas=False)
+    for k in ("events", "strides"):  # bit for bit (NaN fields too)
+        assert len(a[k]) == len(b[k]) > 3 and a[k].tobytes() == b[k].tobytes(), k
+    cli("gyro", "--map", m, rec, "--hs-impact", "-o", tmp_path / "s.csv", "--events", tmp_path / "e.csv")
+    h = gaitdyn.gyro(rec, map=m, hs_impact=True, as_pandas=False)
+    _same_events(h, _events_of(tmp_path / "e.csv"))
+    hs = lambda g: g["events"]["time_s"][g["events"]["type"] == "HS"]  # noqa: E731
+    assert not np.array_equal(hs(h), hs(b))  # the impact moved the heel strikes
+
+
+def test_gyro_xsens_map(tmp_path):
+    """Xsens MT Manager exports (one per sensor, the CLI tests' generator) through
+    examples/maps/xsens.json, as their directory and as files: the events of
+    the same recording read as one CSV (the same samples; times on the
+    exports' own clock)."""
+    lib = SRC / "tests/cli/lib"
+    subprocess.run(["bash", "-c", f'. "{lib}/xsens_export.sh" && awk -v dur=20 -v stand=3 -v unit=rad_s '
+                    f'-f "{lib}/gyro_gen.awk" > walk.csv && export_xsens_all walk.csv exports'],
+                   cwd=tmp_path, check=True)
+    m = SRC / "examples/maps/xsens.json"
+    ref = gaitdyn.gyro(tmp_path / "walk.csv", as_pandas=False)
+    files = sorted((tmp_path / "exports").glob("*.txt"))
+    assert len(files) == 4
+    for rec in (tmp_path / "exports", files):
+        g = gaitdyn.gyro(rec, map=m, as_pandas=False)
+        e, r = g["events"], ref["events"]
+        assert len(e) == len(r) > 20
+        for k in ("index", "type", "side"):
+            assert list(e[k]) == list(r[k]), k
+        assert np.allclose(e["time_s"] - e["time_s"][0], r["time_s"] - r["time_s"][0], atol=1e-9)
+
+
 def test_gyro_errors(tmp_path):
     with pytest.raises(gaitdyn.ArgumentError, match="rate"):
         gaitdyn.gyro({"left_shank": np.zeros(1000)})
@@ -233,6 +304,12 @@ def test_gyro_errors(tmp_path):
     f.write_text("time_s,left_shank_gyr_z_rpm\n0,1\n0.01,2\n")
     with pytest.raises(gaitdyn.Error, match="rpm"):
         gaitdyn.gyro(f)
+    with pytest.raises(gaitdyn.Error, match="nomap.json"):
+        gaitdyn.gyro(f, map=tmp_path / "nomap.json")
+    with pytest.raises(gaitdyn.ArgumentError, match="threads"):
+        gaitdyn.gyro(f, threads=0)
+    with pytest.raises(gaitdyn.ArgumentError, match="map and hs_impact"):
+        gaitdyn.gyro({"left_shank": np.zeros(1000)}, rate=100, hs_impact=True)
 
 
 # ---------------------------------------------------------------- analyze and kinetics
