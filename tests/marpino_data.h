@@ -41,6 +41,14 @@ static inline gdStatus marpino_map(gdSensorMap* map, char* err, size_t err_sz) {
   return gd_gait_map_read(path, map, err, err_sz);
 }
 
+/* the map read for a test's main(), a failed check naming the error when it cannot be: 1 when read */
+static inline int marpino_map_checked(gdSensorMap* map) {
+  char err[512] = "";
+  gdStatus st = marpino_map(map, err, sizeof err);
+  GD_CHECK_MSG(st == GD_OK, "%s", err);
+  return st == GD_OK;
+}
+
 /* trial `name` through the map into *rec; with raw != NULL also the file's
  * own columns as a table (the pressure Ext1_k toe, Ext2_k heel, k = 1 right,
  * 6 left; its last row repeats sensor 1's previous one: use nrows − 1).

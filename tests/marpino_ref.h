@@ -256,4 +256,10 @@ static inline double sd(const stats* s) {
   return s->n > 1 ? sqrt(fmax(0.0, (s->sum2 - s->n * m * m) / (s->n - 1))) : NAN;
 }
 
+/* one line of a variant's errors: n, mean |error|, bias, SD (ms), missed, extra */
+static inline void print_stats(const char* indent, const char* what, const stats* s) {
+  printf("%s%s: n %d, mean |error| %.1f ms, bias %+.1f ms, SD %.1f ms, missed %d, extra %d\n", indent, what, s->n,
+         1e3 * mean_abs(s), 1e3 * bias(s), 1e3 * sd(s), s->missed, s->extra);
+}
+
 #endif /* GAITDYN_TESTS_MARPINO_REF_H */

@@ -121,18 +121,13 @@ static void hat_add(tomStats ev[3], tomStats stride[3], int foot, const double* 
   }
 }
 
-static void print_stats(const char* what, const stats* s) {
-  printf("  %s: n %d, mean |error| %.1f ms, bias %+.1f ms, SD %.1f ms, missed %d, extra %d\n", what, s->n,
-         1e3 * mean_abs(s), 1e3 * bias(s), 1e3 * sd(s), s->missed, s->extra);
-}
 
 int main(void) {
   if (!gd_test_data()) return GD_TEST_SKIP;
   char err[512] = "";
   gdSensorMap map;
-  gdStatus st = marpino_map(&map, err, sizeof err);
-  GD_CHECK_MSG(st == GD_OK, "%s", err);
-  if (st != GD_OK) return gd_test_result();
+  if (!marpino_map_checked(&map)) return gd_test_result();
+  gdStatus st = GD_OK;
 
   stats hs[NVAR], to[NVAR][NTHR], stt[NVAR];
   memset(hs, 0, sizeof hs), memset(to, 0, sizeof to), memset(stt, 0, sizeof stt);
@@ -304,14 +299,14 @@ int main(void) {
                                           "foot IMUs, foot rules (the pressure's own sensor; not a shank result)"};
   for (int v = 0; v < NVAR; v++) {
     printf("%s:\n", vname[v]);
-    print_stats("HS", &hs[v]);
+    print_stats("  ", "HS", &hs[v]);
     printf("  HS per foot: mean error %+.1f to %+.1f ms over the 38 feet, SD within a foot %.1f ms\n",
            1e3 * foot_lo[v], 1e3 * foot_hi[v], 1e3 * sqrt(within_ss[v] / (within_df[v] ? within_df[v] : 1)));
-    print_stats("TO (10 % release)", &to[v][0]);
+    print_stats("  ", "TO (10 % release)", &to[v][0]);
     for (int q = 1; q < NTHR; q++) {
       char what[64];
       snprintf(what, sizeof what, "TO (%.0f %% release)", 100 * to_thr[q]);
-      print_stats(what, &to[v][q]);
+      print_stats("  ", what, &to[v][q]);
     }
     printf("  stride time: n %d, mean |error| %.1f ms\n", stt[v].st_n,
            1e3 * stt[v].st_abs / (stt[v].st_n ? stt[v].st_n : 1));

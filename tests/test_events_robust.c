@@ -336,18 +336,13 @@ static void check_xform(const xform* X, const result res[NVAR], const refcheck* 
   }
 }
 
-static void print_stats(const char* what, const stats* s) {
-  printf("    %s: n %d, missed %d, extra %d, mean |error| %.1f ms, bias %+.1f ms, SD %.1f ms\n", what, s->n,
-         s->missed, s->extra, 1e3 * mean_abs(s), 1e3 * bias(s), 1e3 * sd(s));
-}
 
 int main(void) {
   if (!gd_test_data()) return GD_TEST_SKIP;
   char err[512] = "";
   gdSensorMap map;
-  gdStatus st = marpino_map(&map, err, sizeof err);
-  GD_CHECK_MSG(st == GD_OK, "%s", err);
-  if (st != GD_OK) return gd_test_result();
+  if (!marpino_map_checked(&map)) return gd_test_result();
+  gdStatus st = GD_OK;
 
   static result res[NXF][NVAR];
   static refcheck rc[NXF];
@@ -428,9 +423,9 @@ int main(void) {
     for (int v = 0; v < NVAR; v++) {
       const result* R = &res[x][v];
       printf("  %s:\n", vname[v]);
-      print_stats("HS", &R->hs);
-      print_stats("TO (10 % release)", &R->to);
-      print_stats("TO (30 % release)", &R->to30);
+      print_stats("    ", "HS", &R->hs);
+      print_stats("    ", "TO (10 % release)", &R->to);
+      print_stats("    ", "TO (30 % release)", &R->to30);
       printf("    stride time: n %d, mean |error| %.1f ms\n", R->st_n, 1e3 * R->st_abs / (R->st_n ? R->st_n : 1));
     }
     check_xform(&xforms[x], res[x], c, stretch_sum[x]);

@@ -341,11 +341,8 @@ static int analyse(const gdSensorMap* map, const char* name, const double L[2][2
 
 int main(void) {
   GD_REQUIRE_DATA();
-  char err[512] = "";
   gdSensorMap map;
-  gdStatus st = marpino_map(&map, err, sizeof err);
-  GD_CHECK_MSG(st == GD_OK, "%s", err);
-  if (st != GD_OK) return gd_test_result();
+  if (!marpino_map_checked(&map)) return gd_test_result();
   /* segment lengths: [0] Winter for the mean height (what the chord uses), [1] the midpoints of
    * PROVENANCE's ranges (thigh 40-55 cm, shank 40-50 cm; definitions not stated) */
   gdAnthroInput ai = gd_anthro_default_input;

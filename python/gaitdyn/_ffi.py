@@ -60,6 +60,13 @@ def check(status, err=None, what=None):
     raise _CLASSES.get(name, ArgumentError)(msg, name, int(status))
 
 
+def threads_arg(threads):
+    """A threads= argument (a CSV's parsing threads): a whole number 1..64."""
+    if isinstance(threads, bool) or int(threads) != threads or not 1 <= threads <= 64:
+        raise ArgumentError(f"threads: expected a whole number from 1 to 64, got {threads!r}")
+    return int(threads)
+
+
 def defaults(ctype, name):
     """A new ctype* holding a copy of the library's default-settings global
     `name` (copied as bytes: the struct may have members not declared here)."""

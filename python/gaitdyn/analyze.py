@@ -3,7 +3,7 @@
 import json
 import os
 
-from ._ffi import ArgumentError, check, defaults, errbuf, ffi, lib, path_bytes, text
+from ._ffi import ArgumentError, check, defaults, errbuf, ffi, lib, path_bytes, text, threads_arg
 from .model import Model
 
 _AGES = {"18-25": "GD_MVT_AGE_18_25", "55-65": "GD_MVT_AGE_55_65", "65+": "GD_MVT_AGE_65_PLUS"}
@@ -68,9 +68,7 @@ def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_g
         s.map_path = keep[-1]
     s.hs_impact = 1 if hs_impact else 0
     if threads is not None:
-        if int(threads) != threads or not 1 <= threads <= 64:
-            raise ArgumentError(f"threads: expected a whole number from 1 to 64, got {threads!r}")
-        s.threads = int(threads)
+        s.threads = threads_arg(threads)
     if model is None:
         model = Model.from_anthropometry(
             mass=75.0 if mass is None else mass, height=1.75 if height is None else height,

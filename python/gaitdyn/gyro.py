@@ -4,7 +4,7 @@ import os
 
 import numpy as np
 
-from ._ffi import ArgumentError, check, defaults, errbuf, ffi, lib, path_bytes, text
+from ._ffi import ArgumentError, check, defaults, errbuf, ffi, lib, path_bytes, text, threads_arg
 
 _SIDES = {"left": 0, "right": 1}
 _SEGS = {"thigh": 0, "shank": 1, "foot": 2}
@@ -63,9 +63,7 @@ def _analyze_file(recording, rate, map_path, hs_impact, threads):
     if rate:
         opt.rate_hz = float(rate)
     if threads is not None:
-        if int(threads) != threads or not 1 <= threads <= 64:
-            raise ArgumentError(f"threads: expected a whole number from 1 to 64, got {threads!r}")
-        opt.threads = int(threads)
+        opt.threads = threads_arg(threads)
     m = _read_map(map_path) if map_path is not None else ffi.NULL
     paths = [recording] if isinstance(recording, (str, bytes, os.PathLike)) else list(recording)
     if not paths:

@@ -49,7 +49,7 @@ static void range_of(const double* v, const double* sd, size_t n, double* lo, do
 
 /* points of a run drawn as the legend's glyph up to this many; more as dots
  * (plpoin code -1: a vector point): a glyph goes through the text renderer
- * (pango), ~10 µs a point, and a day's recording has 130 000 strides and
+ * (pango), ~14 µs a point, and a day's recording has 130 000 strides and
  * 390 000 events (`gaitdyn analyze` on 24 h: 16.8 s, 5.9 s with dots); that
  * many points read as a band, not as glyphs */
 #define GLYPH_POINTS_MAX 20000

@@ -39,8 +39,6 @@ gdStatus gdi_fcsv_unsupported(gdiFastCsv* fc, const char* why) {
   return GD_ERR_UNSUPPORTED;
 }
 
-static gdStatus unsupported(gdiFastCsv* fc, const char* why) { return gdi_fcsv_unsupported(fc, why); }
-
 /* read more bytes behind the unused rest of the block; at the end of the
  * file a last line without a newline gets one. Returns bytes added (0: end). */
 static size_t refill(gdiFastCsv* fc) {
@@ -81,30 +79,30 @@ gdStatus gdi_fcsv_open(gdiFastCsv* fc, const char* path, int header_rows) {
   memset(fc, 0, sizeof *fc);
   fc->path = path;
   fc->f = fopen(path, "rb");
-  if (!fc->f) return unsupported(fc, "cannot open");
+  if (!fc->f) return gdi_fcsv_unsupported(fc, "cannot open");
   setvbuf(fc->f, NULL, _IONBF, 0); /* blocks go straight into buf */
   if (fseek(fc->f, 0, SEEK_END) == 0) {
     long sz = ftell(fc->f);
     if (sz > 0) fc->size = (double)sz;
   }
-  if (fseek(fc->f, 0, SEEK_SET) != 0) return unsupported(fc, "cannot seek");
+  if (fseek(fc->f, 0, SEEK_SET) != 0) return gdi_fcsv_unsupported(fc, "cannot seek");
   fc->buf = gdi_malloc(GDI_FCSV_BLOCK + GDI_FCSV_SLACK);
   if (!fc->buf) return GD_ERR_NOMEM;
   refill(fc);
-  if (ferror(fc->f)) return unsupported(fc, "read error");
+  if (ferror(fc->f)) return gdi_fcsv_unsupported(fc, "read error");
   /* the header rows: the first header_rows lines that are not blank or comments */
   const char* b = fc->buf;
   size_t p = 0, first = 0;
   int rows = 0;
   while (rows < header_rows) {
     const char* nl = memchr(b + p, '\n', fc->len - p);
-    if (!nl) return unsupported(fc, "no header in the first block");
+    if (!nl) return gdi_fcsv_unsupported(fc, "no header in the first block");
     size_t n = (size_t)(nl - (b + p)) + 1;
-    if (memchr(b + p, '\0', n)) return unsupported(fc, "NUL byte");
+    if (memchr(b + p, '\0', n)) return gdi_fcsv_unsupported(fc, "NUL byte");
     if (!blank_line(b + p, n) && b[p] != '#') {
-      if (memchr(b + p, '"', n)) return unsupported(fc, "quoted header");
+      if (memchr(b + p, '"', n)) return gdi_fcsv_unsupported(fc, "quoted header");
       const char* cr = memchr(b + p, '\r', n);
-      if (cr && cr != nl - 1) return unsupported(fc, "CR inside a header line");
+      if (cr && cr != nl - 1) return gdi_fcsv_unsupported(fc, "CR inside a header line");
       if (rows++ == 0) {
         first = p;
         fc->delim = detect_delim(b + p, n);
@@ -122,7 +120,7 @@ gdStatus gdi_fcsv_open(gdiFastCsv* fc, const char* path, int header_rows) {
   char msg[256];
   gdStatus st = gd_csv_read_mem(fc->buf, p, path, &co, &fc->hdr, msg, sizeof msg);
   if (st == GD_ERR_NOMEM) return st;
-  if (st != GD_OK) return unsupported(fc, "header");
+  if (st != GD_OK) return gdi_fcsv_unsupported(fc, "header");
   fc->pos = p;
   fc->consumed = (double)p;
   fc->data_offset = (long)p;
@@ -337,9 +335,9 @@ static gdStatus read_rows(gdiFastCsv* fc, const int* dst, const size_t* off, gdi
     size_t end = fc->len;
     while (end > fc->pos && fc->buf[end - 1] != '\n') end--;
     if (end == fc->pos) {
-      if (fc->len - fc->pos >= GDI_FCSV_BLOCK) st = unsupported(fc, "a line longer than a block");
+      if (fc->len - fc->pos >= GDI_FCSV_BLOCK) st = gdi_fcsv_unsupported(fc, "a line longer than a block");
       else if (refill(fc) == 0) break;
-      if (st == GD_OK && ferror(fc->f)) st = unsupported(fc, "read error");
+      if (st == GD_OK && ferror(fc->f)) st = gdi_fcsv_unsupported(fc, "read error");
       continue;
     }
     /* up to the next progress report: every 1/200 of the file, as gd_csv_read */
@@ -349,7 +347,7 @@ static gdStatus read_rows(gdiFastCsv* fc, const int* dst, const size_t* off, gdi
       if (ahead < (double)(end - pos0)) stop = pos0 + (ahead > 0 ? (size_t)ahead : 0) + 1;
     }
     if (!parse_rows(fc, end, stop, &L, &n, cap)) {
-      st = unsupported(fc, "a row the table reader reads (or refuses)");
+      st = gdi_fcsv_unsupported(fc, "a row the table reader reads (or refuses)");
       break;
     }
     fc->consumed += (double)(fc->pos - pos0);
@@ -388,13 +386,13 @@ gdStatus gdi_fcsv_stream(gdiFastCsv* fc, const int* dst, const size_t* off, gdiF
 }
 
 gdStatus gdi_fcsv_rewind(gdiFastCsv* fc) {
-  if (fseek(fc->f, fc->data_offset, SEEK_SET) != 0) return unsupported(fc, "cannot seek");
+  if (fseek(fc->f, fc->data_offset, SEEK_SET) != 0) return gdi_fcsv_unsupported(fc, "cannot seek");
   fc->len = fc->pos = 0;
   fc->eof = 0;
   fc->nonfinite = 0;
   fc->consumed = (double)fc->data_offset;
   refill(fc);
-  return ferror(fc->f) ? unsupported(fc, "read error") : GD_OK;
+  return ferror(fc->f) ? gdi_fcsv_unsupported(fc, "read error") : GD_OK;
 }
 
 /* gdi_fcsv_read through the blocks: each chunk appended to the arrays of out */

@@ -92,9 +92,14 @@ static double partial(const double* w, size_t n, size_t i, double f, double h) {
   return h * (w[i] * H00 + h * m0 * H10 + w[i + 1] * H01 + h * m1 * H11);
 }
 
-/* ∫ over the whole interval [t_i, t_i+1] */
+/* ∫ over the whole interval [t_i, t_i+1] from the slopes m0, m1 at its ends:
+ * the trapezoid (half_h = h/2) plus the end correction (c = h²/12) */
+static inline double interval(const double* w, size_t i, double half_h, double c, double m0, double m1) {
+  return half_h * (w[i] + w[i + 1]) + c * (m0 - m1);
+}
+
 static double whole(const double* w, size_t n, size_t i, double h) {
-  return 0.5 * h * (w[i] + w[i + 1]) + h * h / 12.0 * (slope(w, n, i, h) - slope(w, n, i + 1, h));
+  return interval(w, i, 0.5 * h, h * h / 12.0, slope(w, n, i, h), slope(w, n, i + 1, h));
 }
 
 /* sample position of time t: index i (clamped to [0, n−2]) and fraction f */
@@ -202,7 +207,7 @@ static double prefix_run(prefix* P, size_t i, size_t j, double v, double* out) {
     if (k % PREFIX_STEP == 0 && k / PREFIX_STEP == P->ncp) P->cp[P->ncp++] = v;
     if (k == j) return v;
     double m1 = slope(w, P->n, k + 1, P->h);
-    double d = a * (w[k] + w[k + 1]) + c * (m0 - m1);
+    double d = interval(w, k, a, c, m0, m1);
     if (!isfinite(d)) d = a * (w[k] + w[k + 1]);
     v = v + (isfinite(d) ? d : 0.0);
     m0 = m1;
