@@ -73,6 +73,9 @@ static void help(FILE* f) {
           "                       accelerometer (as gaitdyn gyro --hs-impact: docs/gyro.md 4.2,\n"
           "                       stride time 13.6 -> 10.1 ms mean |error| on 19 real walks);\n"
           "                       a note says when no input had a shank accelerometer\n"
+          "  --events-from S      gyroscope recordings, a leg with both a shank and a foot\n"
+          "                       gyroscope: its events from the shank (default) or the foot\n"
+          "                       (as gaitdyn gyro --events-from)\n"
           "  --threads N          threads that parse a gyroscope CSV (default one per CPU, at\n"
           "                       most 4; 1: this one only); the results are the same\n"
           "  --cutoff HZ          zero-lag low-pass of the angles (and of markers and forces for\n"
@@ -274,30 +277,31 @@ int gd_cmd_analyze(int argc, char** argv) {
   for (int i = 1; i < argc; i++) {
     const char* a = argv[i];
     const char* v;
+    int miss = 0; /* a value option last, without its value */
     if (!strcmp(a, "-o") || !strcmp(a, "--output") || !strncmp(a, "--output=", 9)) {
       v = !strncmp(a, "--output=", 9) ? a + 9 : i + 1 < argc ? argv[++i] : NULL;
       if (!v) goto missing;
       outdir = v;
-    } else if ((v = gd_args_value(argc, argv, &i, "--grf", NULL))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--grf", &miss))) {
       s.grf_path = v;
-    } else if ((v = gd_args_value(argc, argv, &i, "--map", NULL))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--map", &miss))) {
       s.map_path = v;
-    } else if ((v = gd_args_value(argc, argv, &i, "--normative", NULL))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--normative", &miss))) {
       s.normative_path = v;
-    } else if ((v = gd_args_value(argc, argv, &i, "--cutoff", NULL))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--cutoff", &miss))) {
       if (!gd_args_real(v, 0, INFINITY, GD_ARGS_CLOSED, &s.trial.cutoff_hz)) {
         free(inputs);
         return gd_args_usage("gaitdyn analyze: --cutoff '%s': expected a cut-off in Hz >= 0\n", v);
       }
-    } else if ((v = gd_args_value(argc, argv, &i, "--age-group", NULL))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--age-group", &miss))) {
       if (gd_mvt_age_parse(v, &s.subject.age) != GD_OK) {
         fprintf(stderr, "gaitdyn analyze: --age-group '%s': expected 18-25, 55-65 or 65+\n", v);
         free(inputs);
         return GD_EXIT_USAGE;
       }
-    } else if ((v = gd_args_value(argc, argv, &i, "--motor", NULL))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--motor", &miss))) {
       motor_path = v;
-    } else if ((v = gd_args_value(argc, argv, &i, "--speeds", NULL)) ||
+    } else if ((v = gd_args_value(argc, argv, &i, "--speeds", &miss)) ||
                (!strncmp(a, "synth:", 6) && (v = a + 6))) {
       size_t n;
       synth |= a[0] != '-' ? 1 : 2; /* 2: a walker option without synth */
@@ -311,7 +315,7 @@ int gd_cmd_analyze(int argc, char** argv) {
       if (!s.n_speeds) goto missing;
     } else if (!strcmp(a, "synth")) {
       synth |= 1;
-    } else if ((v = gd_args_value(argc, argv, &i, "--strides", NULL))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--strides", &miss))) {
       long n;
       if (!gd_args_whole(v, 2, 1000, &n)) {
         free(inputs);
@@ -321,7 +325,13 @@ int gd_cmd_analyze(int argc, char** argv) {
       synth |= 2;
     } else if (!strcmp(a, "--hs-impact")) {
       s.hs_impact = 1;
-    } else if ((v = gd_args_value(argc, argv, &i, "--threads", NULL))) {
+    } else if ((v = gd_args_value(argc, argv, &i, "--events-from", &miss))) {
+      if (strcmp(v, "shank") && strcmp(v, "foot")) {
+        free(inputs);
+        return gd_args_usage("gaitdyn analyze: --events-from '%s': expected shank or foot\n", v);
+      }
+      s.events_from = strcmp(v, "foot") ? GD_SHANK : GD_FOOT;
+    } else if ((v = gd_args_value(argc, argv, &i, "--threads", &miss))) {
       long n;
       if (!gd_args_whole(v, 1, 64, &n)) {
         free(inputs);
@@ -332,6 +342,10 @@ int gd_cmd_analyze(int argc, char** argv) {
       report = 0;
     } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
       quiet = 1;
+    } else if (miss) {
+      fprintf(stderr, "gaitdyn analyze: %s needs a value (try gaitdyn analyze --help)\n", a);
+      free(inputs);
+      return GD_EXIT_USAGE;
     } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "gaitdyn analyze: unknown option '%s' (try gaitdyn analyze --help)\n", a);
       free(inputs);

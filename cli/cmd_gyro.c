@@ -39,6 +39,7 @@ static void help(FILE* f) {
           "usage: gaitdyn gyro IN.csv -o STRIDES.csv [--events EVENTS.csv] [--json SUMMARY.json]\n"
           "                    [--thigh-length M --shank-length M | --height M]\n"
           "                    [--axis x|y|z [--flip]] [--rate HZ] [--map MAP.json] [--hs-impact]\n"
+          "                    [--events-from shank|foot]\n"
           "                    [--threads N] [-q]\n"
           "       gaitdyn gyro --map XSENS.json DIR|FILE... -o STRIDES.csv [options]\n\n"
           "Gait events (heel strike HS, toe-off TO, mid-swing MS), temporal parameters and\n"
@@ -52,8 +53,9 @@ static void help(FILE* f) {
           "                                          angular rate, deg/s or rad/s; one or both\n"
           "                                          legs; a shank or a foot required; thigh and\n"
           "                                          shank give stride length; 1-3 axes per sensor\n"
-          "                                          (with a foot, the leg's events come from the\n"
-          "                                          foot: docs/gyro.md section 3.2)\n"
+          "                                          (a leg with a foot and no shank: events from\n"
+          "                                          the foot, docs/gyro.md 3.2; with both: see\n"
+          "                                          --events-from)\n"
           "  {left,right}_{thigh,shank,foot}_acc_{x,y,z}_m_s2   a 3-axis foot accelerometer gives\n"
           "                                          the stride length of a leg without a shank\n"
           "                                          (zero-velocity updates); a shank one times the\n"
@@ -91,9 +93,15 @@ static void help(FILE* f) {
           "                        less the leg's median lag of those peaks (docs/gyro.md 4.2;\n"
           "                        on 19 real walks against the heel pressure: stride time\n"
           "                        13.6 -> 10.1 ms, heel strike 19.5 -> 18.9 ms mean |error|).\n"
-          "                        Off by default: shown on young walkers only. Legs with a foot\n"
-          "                        gyroscope (events from the foot) or no shank accelerometer\n"
+          "                        Off by default: shown on young walkers only. Legs whose events\n"
+          "                        come from a foot gyroscope or that have no shank accelerometer\n"
           "                        are unchanged (a note on stderr says so when no leg is)\n"
+          "  --events-from S       a leg with both a shank and a foot gyroscope: its events from\n"
+          "                        the shank (default) or the foot (foot rules). On 19 real walks\n"
+          "                        with both, against the heel and toe pressure (docs/gyro.md 4.2):\n"
+          "                        heel strike 20.3 ms mean |error| from the shank (with the thigh),\n"
+          "                        71.5 ms and 6 missed / 5 extra from the foot. A leg with only one\n"
+          "                        of them uses that one\n"
           "  --threads N           threads that parse a CSV (default: one per CPU, at most 4;\n"
           "                        1: this one only); the results are the same\n"
           "  -q, --quiet           no progress bar (drawn on stderr, when it is a terminal,\n"
@@ -174,6 +182,7 @@ static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char
     }
   for (int s = 0; s < 2; s++)
     if (r->event_segment[s] == GD_FOOT) printf("  %-5s events from the foot (foot rules)\n", side_name[s]);
+    else if (r->sensor[s][GD_FOOT].present) printf("  %-5s events from the shank, not the foot\n", side_name[s]);
   printf("strides: %zu (bouts %d, turn strides %zu, terminal strides %zu, still %.1f s)\n", r->nst, r->nbout,
          r->n_turn, r->n_terminal, r->still_s);
   if (sl_note) printf("stride length: %s\n", sl_note);
@@ -200,6 +209,7 @@ int gd_cmd_gyro(int argc, char** argv) {
   size_t nin = 0;
   double lt = NAN, ls = NAN, height = NAN, rate = NAN;
   int axis = -1, flip = 0, quiet = 0, hs_impact = 0;
+  gdGaitSettings gs = gd_gait_default_settings;
   long threads = 0;
 
   /* arguments */
@@ -258,6 +268,11 @@ int gd_cmd_gyro(int argc, char** argv) {
         return gd_args_usage("%s: --threads: expected a whole number from 1 to 64, got '%s'\n", CMD, v);
     } else if (!strcmp(a, "--hs-impact")) {
       hs_impact = 1;
+    } else if (!strcmp(a, "--events-from")) {
+      NEED_VALUE();
+      if (strcmp(v, "shank") && strcmp(v, "foot"))
+        return gd_args_usage("%s: --events-from: expected shank or foot, got '%s'\n", CMD, v);
+      gs.events_from = strcmp(v, "foot") ? GD_SHANK : GD_FOOT;
     } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
       quiet = 1;
     } else if (a[0] == '-' && a[1]) {
@@ -310,7 +325,7 @@ int gd_cmd_gyro(int argc, char** argv) {
   memset(&r, 0, sizeof r);
   int together = !mapin && !hs_impact && gd_io_format_from_path(in) != GD_FORMAT_MOT, analysed = 0;
   gdStatus done = GD_OK;
-  if (st == GD_OK && together) st = gd_gait_read_analyze_csv(&r, &rec, in, NULL, &ro, NULL, &analysed, err, sizeof err);
+  if (st == GD_OK && together) st = gd_gait_read_analyze_csv(&r, &rec, in, NULL, &ro, &gs, &analysed, err, sizeof err);
   else if (st == GD_OK)
     st = mapin ? gd_gait_read_map(&rec, ins, nin, &map, &ro, err, sizeof err) : gd_gait_read(&rec, in, &ro, err, sizeof err);
   if (analysed) done = st, st = GD_OK;
@@ -327,7 +342,7 @@ int gd_cmd_gyro(int argc, char** argv) {
   /* the pipeline; with --hs-impact the shank accelerometers time the heel strikes */
   gdGaitAcc acc;
   gd_gait_acc_of_recording(&acc, &rec);
-  st = analysed ? done : gd_gait_analyze_acc(&r, gi, hs_impact ? &acc : NULL, NULL);
+  st = analysed ? done : gd_gait_analyze_acc(&r, gi, hs_impact ? &acc : NULL, &gs);
   if (st == GD_ERR_NODATA) {
     fprintf(stderr,
             "%s: %s: no walking found: no mid-swing peak of the shank or foot rate above 25 deg/s "

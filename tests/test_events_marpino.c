@@ -59,6 +59,14 @@
 #define IMPACT_AFTER GD_HS_IMPACT_AFTER_S
 
 /* SD across values x[0..n) */
+/* the same events (time, type, side), in the same order */
+static int same_events(const gdGaitResult* a, const gdGaitResult* b) {
+  int ok = a->nev == b->nev;
+  for (size_t i = 0; ok && i < a->nev; i++)
+    ok = a->ev[i].time == b->ev[i].time && a->ev[i].type == b->ev[i].type && a->ev[i].side == b->ev[i].side;
+  return ok;
+}
+
 static double sd_of(const double* x, int n) {
   double m = 0, q = 0;
   for (int i = 0; i < n; i++) m += x[i] / n;
@@ -152,6 +160,7 @@ int main(void) {
   static tomStats tom_st[2][TOM_N][NTHR + 1];
   static double mk[2][2][MAXREF][TOM_N]; /* [variant][side][contact]: this trial's markers */
   static tomStats foot_p[NTHR];          /* the foot IMU's toe-off against the toe release, by foot */
+  int full_same = 0, full_foot = 0; /* walks whose full recording gives the thigh + shank events; the foot's */
   double floor_sum = 0; /* sum over feet of n·|mean offset|: the error left with no scatter within a foot */
   int floor_n = 0;
   for (size_t tr = 0; tr < MARPINO_NTRIAL; tr++) {
@@ -202,6 +211,17 @@ int main(void) {
       st = v == 2 ? gd_gait_analyze_acc(&r, &in, &acc, NULL) : gd_gait_analyze(&r, &in, NULL);
       GD_CHECK_MSG(st == GD_OK, "%s variant %d: %s", marpino_trials[tr], v, gd_status_str(st));
       if (st != GD_OK) continue;
+      if (v == 0) { /* every sensor as read (the shipped map: feet too): the events come from the shanks */
+        gdGaitResult rf;
+        gdGaitSettings gf = gd_gait_default_settings;
+        GD_CHECK_EQ_INT(gd_gait_analyze(&rf, &rec.in, NULL), GD_OK);
+        full_same += same_events(&rf, &r);
+        gd_gait_free(&rf);
+        gf.events_from = GD_FOOT; /* on request from the feet: the foot IMUs' row below */
+        GD_CHECK_EQ_INT(gd_gait_analyze(&rf, &rec.in, &gf), GD_OK);
+        full_foot += rf.event_segment[0] == GD_FOOT && rf.event_segment[1] == GD_FOOT;
+        gd_gait_free(&rf);
+      }
       /* the toe-off markers are points after the shank's pre-swing valley: with a thigh the
        * detector's toe-off is the knee marker, so the valleys come from a run without it */
       gdGaitResult rv;
@@ -315,6 +335,10 @@ int main(void) {
            "final swing's end in the pressure %+.0f ms (%+.0f to %+.0f)\n", tm.n, 1e3 * tm.bias, 1e3 * term_hs[v].emin,
            1e3 * term_hs[v].emax);
   }
+  printf("every sensor as read (feet too): events identical to thigh + shank on %d of %zu walks; with events_from = "
+         "GD_FOOT from the feet on %d\n", full_same, MARPINO_NTRIAL, full_foot);
+  GD_CHECK_EQ_INT(full_same, (int)MARPINO_NTRIAL);
+  GD_CHECK_EQ_INT(full_foot, (int)MARPINO_NTRIAL);
   printf("per foot (%d feet), SD across feet of the mean offset of the shank gyroscope's heel strike: from the heel "
          "pressure %.1f ms, from the shank accelerometer's impact peak %.1f ms\n",
          nfoot, 1e3 * sd_of(off_pr, nfoot), 1e3 * sd_of(off_acc, nfoot));

@@ -228,7 +228,30 @@ static void test_foot(void) {
   in.gyro[GD_LEFT][GD_FOOT] = foot[GD_LEFT], in.naxes[GD_LEFT][GD_FOOT] = 3;
   in.n = n, in.t0 = 0.0, in.rate_hz = tr.rate_hz;
   gdGaitResult r;
+  /* a leg with a shank and a foot: events from the shank by default, from the foot on request; a
+   * leg with a foot alone: from the foot either way */
   GD_CHECK_EQ_INT(gd_gait_analyze(&r, &in, NULL), GD_OK);
+  GD_CHECK_EQ_INT(r.event_segment[GD_RIGHT], GD_SHANK);
+  GD_CHECK_EQ_INT(r.event_segment[GD_LEFT], GD_FOOT);
+  gdGaitResult rs;
+  gdGaitInput shank_only = in;
+  shank_only.gyro[GD_RIGHT][GD_FOOT] = NULL, shank_only.naxes[GD_RIGHT][GD_FOOT] = 0;
+  GD_CHECK_EQ_INT(gd_gait_analyze(&rs, &shank_only, NULL), GD_OK);
+  int same = 1; /* the right leg's events are those of its shank without the foot */
+  for (size_t i = 0, j = 0; i < r.nev || j < rs.nev;) {
+    if (i < r.nev && r.ev[i].side != GD_RIGHT) { i++; continue; }
+    if (j < rs.nev && rs.ev[j].side != GD_RIGHT) { j++; continue; }
+    same &= i < r.nev && j < rs.nev && r.ev[i].time == rs.ev[j].time && r.ev[i].type == rs.ev[j].type;
+    i++, j++;
+  }
+  GD_CHECK(same);
+  gd_gait_free(&rs);
+  gd_gait_free(&r);
+  gdGaitSettings gs = gd_gait_default_settings;
+  gs.events_from = 7; /* not a segment */
+  GD_CHECK_EQ_INT(gd_gait_analyze(&r, &in, &gs), GD_ERR_ARG);
+  gs.events_from = GD_FOOT;
+  GD_CHECK_EQ_INT(gd_gait_analyze(&r, &in, &gs), GD_OK);
   GD_CHECK_EQ_INT(r.event_segment[GD_RIGHT], GD_FOOT);
   GD_CHECK_EQ_INT(r.event_segment[GD_LEFT], GD_FOOT);
   GD_CHECK_EQ_INT(r.sensor[GD_RIGHT][GD_FOOT].axis.sign_method, GD_SIGN_PARTNER);

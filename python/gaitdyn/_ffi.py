@@ -67,6 +67,16 @@ def threads_arg(threads):
     return int(threads)
 
 
+_EVENTS_FROM = {"shank": 1, "foot": 2}  # GD_SHANK, GD_FOOT (gyro/gait.h)
+
+
+def events_from_arg(events_from):
+    """An events_from= argument: "shank" or "foot", as GD_SHANK / GD_FOOT."""
+    if not isinstance(events_from, str) or events_from not in _EVENTS_FROM:
+        raise ArgumentError(f"events_from: expected 'shank' or 'foot', got {events_from!r}")
+    return _EVENTS_FROM[events_from]
+
+
 def defaults(ctype, name):
     """A new ctype* holding a copy of the library's default-settings global
     `name` (copied as bytes: the struct may have members not declared here)."""

@@ -3,7 +3,8 @@
 import json
 import os
 
-from ._ffi import ArgumentError, check, defaults, errbuf, ffi, lib, path_bytes, text, threads_arg
+from ._ffi import (ArgumentError, check, defaults, errbuf, events_from_arg, ffi, lib, path_bytes, text,
+                   threads_arg)
 from .model import Model
 
 _AGES = {"18-25": "GD_MVT_AGE_18_25", "55-65": "GD_MVT_AGE_55_65", "65+": "GD_MVT_AGE_65_PLUS"}
@@ -11,7 +12,7 @@ _AGES = {"18-25": "GD_MVT_AGE_18_25", "55-65": "GD_MVT_AGE_55_65", "65+": "GD_MV
 
 def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_group=None,
             cutoff_hz=None, grf=None, speeds=None, strides=None, map=None, hs_impact=False,
-            threads=None):
+            threads=None, events_from="shank"):
     """Analyse input files into the results directory out_dir (gd_analyze;
     what `gaitdyn analyze INPUT... -o out_dir --no-report` writes:
     summary.json, timeseries.csv, cycle.csv, events.csv, strides.csv,
@@ -27,8 +28,9 @@ def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_g
     input. speeds (m/s) and strides: the synthetic trial. map: a sensor map
     (MAP.json) through which every input is read as a gyroscope recording;
     hs_impact: heel strikes timed by the shank accelerometers' impact;
-    threads: threads that parse a gyroscope CSV (as `gaitdyn analyze --map,
-    --hs-impact, --threads`).
+    threads: threads that parse a gyroscope CSV; events_from: "shank"
+    (default) or "foot", where a leg with both takes its events (as
+    `gaitdyn analyze --map, --hs-impact, --threads, --events-from`).
 
     Returns a dict: the call's summary (synthetic, n_inputs, n_gyro_inputs,
     n_strides {left, right}, knee_peak_torque_Nm, n_kinetics,
@@ -69,6 +71,7 @@ def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_g
     s.hs_impact = 1 if hs_impact else 0
     if threads is not None:
         s.threads = threads_arg(threads)
+    s.events_from = events_from_arg(events_from)
     if model is None:
         model = Model.from_anthropometry(
             mass=75.0 if mass is None else mass, height=1.75 if height is None else height,

@@ -4,7 +4,8 @@ import os
 
 import numpy as np
 
-from ._ffi import ArgumentError, check, defaults, errbuf, ffi, lib, path_bytes, text, threads_arg
+from ._ffi import (ArgumentError, check, defaults, errbuf, events_from_arg, ffi, lib, path_bytes, text,
+                   threads_arg)
 
 _SIDES = {"left": 0, "right": 1}
 _SEGS = {"thigh": 0, "shank": 1, "foot": 2}
@@ -57,8 +58,8 @@ def _read_map(map_path):
     return m
 
 
-def _analyze_file(recording, rate, map_path, hs_impact, threads):
-    """Read and analyse a recording file: the gdGaitResult."""
+def _analyze_file(recording, rate, map_path, hs_impact, threads, gs):
+    """Read and analyse a recording file (gs: its gdGaitSettings*): the gdGaitResult."""
     opt = defaults("gdGaitReadOptions", "gd_gait_read_default_options")
     if rate:
         opt.rate_hz = float(rate)
@@ -76,7 +77,7 @@ def _analyze_file(recording, rate, map_path, hs_impact, threads):
             (map_path is None or not os.path.isdir(paths[0])):
         # a CSV read and analysed in one: a long one in little memory (gd_gait_read_analyze_csv)
         analysed = ffi.new("int*")
-        st = lib.gd_gait_read_analyze_csv(res, rec, path_bytes(paths[0]), m, opt, ffi.NULL, analysed,
+        st = lib.gd_gait_read_analyze_csv(res, rec, path_bytes(paths[0]), m, opt, gs, analysed,
                                           err, len(err))
         check(st, err if not analysed[0] else None, None if not analysed[0] else "gyroscope analysis")
         return res
@@ -92,14 +93,15 @@ def _analyze_file(recording, rate, map_path, hs_impact, threads):
         acc = ffi.new("gdGaitAcc*")
         for i in range(2):
             acc.acc[i][1] = rec.acc[i][1]  # the shanks' accelerometers
-        st = lib.gd_gait_analyze_acc(res, inp, acc, ffi.NULL)
+        st = lib.gd_gait_analyze_acc(res, inp, acc, gs)
     else:
-        st = lib.gd_gait_analyze(res, inp, ffi.NULL)
+        st = lib.gd_gait_analyze(res, inp, gs)
     check(st, None, "gyroscope analysis")
     return res
 
 
-def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False, threads=None):
+def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False, threads=None,
+         events_from="shank"):
     """Gyroscope gait analysis (gd_gait_analyze): events, strides and
     temporal parameters, as `gaitdyn gyro`.
 
@@ -114,6 +116,8 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
     --hs-impact). threads: threads that parse a CSV (default one per CPU, at
     most 4; the results are the same). A plain CSV is read and analysed in
     one (a day's recording in little memory, gd_gait_read_analyze_csv).
+    events_from: a leg with both a shank and a foot sensor takes its events
+    from the "shank" (default) or the "foot" (foot rules), as --events-from.
 
     Returns a dict: events (time_s, index, type HS/TO/MS, side) and strides
     (side, event times s, stride/stance/swing s and %, cadence steps/min,
@@ -121,14 +125,16 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
     arrays, or pandas DataFrames when pandas is importable (as_pandas None)
     or as_pandas=True; n_bouts, n_turns, still_s (s) and rate_hz (Hz)."""
     keep = []
+    gs = defaults("gdGaitSettings", "gd_gait_default_settings")
+    gs.events_from = events_from_arg(events_from)
     if isinstance(recording, dict):
         if map is not None or hs_impact:
             raise ArgumentError("map and hs_impact are for files (arrays are rates in rad/s)")
         inp = _from_arrays(recording, rate, t0, keep)
         res = ffi.gc(ffi.new("gdGaitResult*"), lib.gd_gait_free)
-        check(lib.gd_gait_analyze(res, inp, ffi.NULL), None, "gyroscope analysis")
+        check(lib.gd_gait_analyze(res, inp, gs), None, "gyroscope analysis")
     else:
-        res = _analyze_file(recording, rate, map, hs_impact, threads)
+        res = _analyze_file(recording, rate, map, hs_impact, threads, gs)
     out = {"events": _events(res), "strides": _strides(res), "n_bouts": res.nbout,
            "n_turns": res.n_turn, "still_s": res.still_s, "rate_hz": res.rate_hz}
     if as_pandas or as_pandas is None:

@@ -271,6 +271,34 @@ def test_gyro_threads_and_hs_impact(data, cli, tmp_path):
     assert not np.array_equal(hs(h), hs(b))  # the impact moved the heel strikes
 
 
+def test_gyro_events_from(data, cli, tmp_path):
+    """The full Marpino map (thigh, shank and foot IMUs): the events come from
+    the shanks (those of the map without its feet); events_from="foot" takes
+    the feet's, as `--events-from foot`, in gyro() and analyze()."""
+    rec = need(data / "marpino-walking-young/20180518_1.csv")
+    full = SRC / "examples/maps/marpino.json"
+    with open(full) as f:
+        mj = json.load(f)
+    for s in ("left_foot", "right_foot"):
+        del mj["sensors"][s]
+    m = tmp_path / "shank.json"
+    m.write_text(json.dumps(mj))
+    a = gaitdyn.gyro(rec, map=full, as_pandas=False)
+    assert a["events"].tobytes() == gaitdyn.gyro(rec, map=m, as_pandas=False)["events"].tobytes()
+    cli("gyro", "--map", full, rec, "--events-from", "foot", "-o", tmp_path / "s.csv",
+        "--events", tmp_path / "e.csv")
+    f = gaitdyn.gyro(rec, map=full, events_from="foot", as_pandas=False)
+    _same_events(f, _events_of(tmp_path / "e.csv"))
+    assert f["events"].tobytes() != a["events"].tobytes()
+    cli("analyze", "-q", "--no-report", "--map", full, "--events-from", "foot", rec, "-o", tmp_path / "cli")
+    gaitdyn.analyze([rec], tmp_path / "py", map=full, events_from="foot")
+    for k in ("events.csv", "strides.csv"):
+        assert (tmp_path / "py" / k).read_bytes() == (tmp_path / "cli" / k).read_bytes(), k
+    for bad in ("knee", 2, None):
+        with pytest.raises(gaitdyn.ArgumentError, match="events_from"):
+            gaitdyn.gyro(rec, map=full, events_from=bad)
+
+
 def test_gyro_xsens_map(tmp_path):
     """Xsens MT Manager exports (one per sensor, the CLI tests' generator) through
     examples/maps/xsens.json, as their directory and as files: the events of

@@ -39,6 +39,7 @@ const gdAnalyzeSettings gd_analyze_default_settings = {
     .map_path = NULL,  /* inputs recognised by their columns */
     .hs_impact = 0,    /* heel strikes from the gyroscopes alone */
     .threads = 0,      /* CSV parsing threads: one per CPU */
+    .events_from = 0,  /* a leg with a shank and a foot: events from the shank */
 };
 /* --------------------------------------------------------- one leg */
 

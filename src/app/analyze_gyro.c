@@ -225,9 +225,10 @@ static gdStatus hs_impact_result(cJSON* root, const gdGaitResult* r, const gdGai
 
 /* the pipeline on a recording (acc nullable: no impact refinement; done
  * non-NULL: its status, r already computed), its failures in words */
-static gdStatus gyro_analyze(gdGaitResult* r, const gdGaitRecording* rec, const gdGaitAcc* acc, const gdStatus* done,
-                             const char* path, char* err, size_t err_sz) {
-  gdStatus st = done ? *done : gd_gait_analyze_acc(r, &rec->in, acc, NULL); /* done: already run */
+static gdStatus gyro_analyze(gdGaitResult* r, const gdGaitRecording* rec, const gdGaitAcc* acc,
+                             const gdGaitSettings* gs, const gdStatus* done, const char* path, char* err,
+                             size_t err_sz) {
+  gdStatus st = done ? *done : gd_gait_analyze_acc(r, &rec->in, acc, gs); /* done: already run */
   if (st == GD_ERR_NODATA)
     return gdi_errf(err, err_sz, st,
                     "%s: no walking found: no mid-swing peak of the shank or foot rate above 25 deg/s (standing "
@@ -309,9 +310,11 @@ gdStatus gdi_gyro_run_file(const gdModel* m, const char* path, const char* dir, 
     ro.progress = slice_progress;
     ro.progress_user = (void*)q;
   }
+  gdGaitSettings gs = gd_gait_default_settings;
+  if (q->s->events_from) gs.events_from = q->s->events_from;
   /* a plain CSV without hs_impact: read and analysed in one (a long one in little memory, gait_read.h) */
   int together = !q->s->map_path && !q->s->hs_impact && gd_io_format_from_path(path) != GD_FORMAT_MOT, analysed = 0;
-  gdStatus st = together ? gd_gait_read_analyze_csv(&r, &rec, path, NULL, &ro, NULL, &analysed, err, err_sz)
+  gdStatus st = together ? gd_gait_read_analyze_csv(&r, &rec, path, NULL, &ro, &gs, &analysed, err, err_sz)
                          : read_gyro(&rec, path, q->s, &ro, err, err_sz);
   gdStatus done = st;
   if (analysed) st = GD_OK;
@@ -322,7 +325,7 @@ gdStatus gdi_gyro_run_file(const gdModel* m, const char* path, const char* dir, 
   /* with hs_impact, the shank accelerometers' impacts time the heel strikes (gait.h) */
   gdGaitAcc acc;
   gd_gait_acc_of_recording(&acc, &rec);
-  st = gyro_analyze(&r, &rec, q->s->hs_impact ? &acc : NULL, analysed ? &done : NULL, path, err, err_sz);
+  st = gyro_analyze(&r, &rec, q->s->hs_impact ? &acc : NULL, &gs, analysed ? &done : NULL, path, err, err_sz);
 
   const char* sl_note = NULL;
   if (st == GD_OK) st = gyro_stride_length(&sp, &sl_note, m, &r, &rec, path, err, err_sz);

@@ -18,6 +18,7 @@ const gdGaitSettings gd_gait_default_settings = {
     .hinge = 1,
     .hinge_max_samples = 6000,
     .to_knee = 1,
+    .events_from = GD_SHANK,
 };
 
 void gd_gait_free(gdGaitResult* r) {
@@ -73,6 +74,7 @@ typedef struct gaitRun {
   const gdGaitInput* in;
   const gdiGaitSource* src;
   int has[2][GD_NSEG]; /* sensor measured */
+  int prefer_foot;     /* gdGaitSettings.events_from == GD_FOOT */
 } gaitRun;
 
 /* sensor (side, g) decimated by k into out (src: as the source gives it) */
@@ -132,11 +134,14 @@ static gdStatus sort_events(gdEvent** out, const gdEvent* a, size_t nev, size_t 
   return GD_OK;
 }
 
-/* the sensor a leg's events come from: the foot when there is one (its
- * contact events are sharper, docs/gyro.md §3.2), else the shank; -1 none */
+/* the sensor a leg's events come from: its shank when it has one, else its
+ * foot (gdGaitSettings.events_from = GD_FOOT: the other way round); -1 none.
+ * On the only recordings with both (docs/gyro.md §4.2) the shank's events
+ * are the ones that agree with the foot pressure. */
 static int event_segment(const gaitRun* q, int side) {
-  if (q->has[side][GD_FOOT]) return GD_FOOT;
-  if (q->has[side][GD_SHANK]) return GD_SHANK;
+  int first = q->prefer_foot ? GD_FOOT : GD_SHANK, second = q->prefer_foot ? GD_SHANK : GD_FOOT;
+  if (q->has[side][first]) return first;
+  if (q->has[side][second]) return second;
   return -1;
 }
 
@@ -436,7 +441,8 @@ gdStatus gdi_gait_analyze_src(gdGaitResult* r, const gdGaitInput* in, const gdiG
   const gdEventSettings* es_shank = s->events ? s->events : &gd_events_default_settings;
   const gdEventSettings* es_foot = s->foot_events ? s->foot_events : &gd_events_foot_settings;
   const gdTemporalSettings* ts = s->temporal ? s->temporal : &gd_temporal_default_settings;
-  gaitRun q = {r, in, src, {{0}}};
+  if (s->events_from != 0 && s->events_from != GD_SHANK && s->events_from != GD_FOOT) return GD_ERR_ARG;
+  gaitRun q = {r, in, src, {{0}}, s->events_from == GD_FOOT};
   for (int side = 0; side < 2; side++)
     for (int g = 0; g < GD_NSEG; g++) q.has[side][g] = src ? src->has[side][g] : in->gyro[side][g] != NULL;
   size_t n = in->n;
@@ -549,9 +555,10 @@ gdStatus gdi_gait_analyze_src(gdGaitResult* r, const gdGaitInput* in, const gdiG
                                       in->t0, rate, GD_HS_IMPACT_BEFORE_S, GD_HS_IMPACT_AFTER_S, NULL);
       if (st != GD_OK) goto fail;
     }
-    const gdGaitSensor* S = &r->sensor[side][GD_SHANK];
-    if (!src && S->present && eseg != GD_SHANK)
-      gd_imu_project(r->w[side][GD_SHANK], in->gyro[side][GD_SHANK], n, S->axis.axis, S->bias);
+    /* the leg's other shank or foot sensor (not its event sensor) */
+    int other = eseg == GD_SHANK ? GD_FOOT : GD_SHANK;
+    const gdGaitSensor* S = &r->sensor[side][other];
+    if (!src && S->present) gd_imu_project(r->w[side][other], in->gyro[side][other], n, S->axis.axis, S->bias);
   }
   if (r->nev == 0) {
     st = GD_ERR_NODATA;

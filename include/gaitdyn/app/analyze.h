@@ -82,6 +82,9 @@ typedef struct gdAnalyzeSettings {
   int threads;                /* threads that parse a gyroscope CSV (gdGaitReadOptions.threads):
                                  0 (default) one per online CPU, at most 4; 1: the calling thread
                                  only (e.g. one process per CPU); the results are the same */
+  int events_from;            /* a gyroscope recording's legs with both a shank and a foot sensor: events
+                                 from the shank (0, default, or GD_SHANK) or the foot (GD_FOOT)
+                                 (gdGaitSettings.events_from, gait.h) */
 } gdAnalyzeSettings;
 
 /* trial defaults; young male 75 kg 1.75 m; speeds 0.8/1.2/1.6 m/s; 12 strides;

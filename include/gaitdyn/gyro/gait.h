@@ -37,11 +37,15 @@
  *     out of the walking means (gaitdyn gyro / analyze).
  *
  * Foot sensors: a leg may carry a foot gyroscope (on the shoe or the
- * instep) with or without thigh and shank. Its events then come from the
- * foot with the foot rules (gd_events_foot_settings: HS at the downward
- * zero crossing before the foot-slap valley, TO at the pre-swing valley;
- * docs/gyro.md §3.2: within 10 ms of motion capture on real foot IMUs),
- * and the thigh and shank, when present, still give stride length. The
+ * instep) with or without thigh and shank. A leg with a foot and no shank
+ * takes its events from the foot with the foot rules
+ * (gd_events_foot_settings: HS at the downward zero crossing before the
+ * foot-slap valley, TO at the pre-swing valley; docs/gyro.md §3.2: within
+ * 10 ms of motion capture on real foot IMUs). A leg with both takes them
+ * from the shank (gdGaitSettings.events_from): on the 19 real walks of
+ * docs/gyro.md §4.2, the only recordings with both, the shank's heel
+ * strikes are 19.5 ms from the heel pressure with no missed or extra one,
+ * the foot rules' 71.5 ms with 6 missed and 5 extra. The
  * foot's axis is the principal direction of its rate, signed by the shank
  * of its leg when there is one (correlation), else by the skewness of its
  * 0.3-2 Hz rate (gd_imu_axis_sign_foot). A thigh on a leg without a shank
@@ -94,6 +98,9 @@ typedef struct gdGaitSettings {
   int to_knee;              /* 1: a leg with a thigh whose events come from its shank gets its toe-offs at the knee's
                                flexion-rate peak (gd_events_refine_to_knee; default 1); 0: the shank's pre-swing
                                valley, as without a thigh */
+  int events_from;          /* a leg with both a shank and a foot sensor: GD_SHANK (default; 0 is the same) takes
+                               its events from the shank, GD_FOOT from the foot (foot rules); a leg with one of
+                               them uses that one. Other values: GD_ERR_ARG */
 } gdGaitSettings;
 
 GD_API extern const gdGaitSettings gd_gait_default_settings;

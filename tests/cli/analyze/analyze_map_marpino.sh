@@ -2,7 +2,8 @@
 # gaitdyn analyze --map examples/maps/marpino.json on two Marpino walks as the
 # vendor wrote them (integer counts, ms of the day, a 50 Hz left foot written
 # twice per sample): one directory each, the reader's notes in summary.json,
-# events from both feet, the same strides as gaitdyn gyro --map, stride length
+# events from both shanks (not the feet), the same strides as gaitdyn gyro --map, and
+# with --events-from foot from the feet as gaitdyn gyro --events-from foot; stride length
 # from thigh + shank with the model's segment lengths.
 A="$DATA/marpino-walking-young/20180518_1.csv"
 B="$DATA/marpino-walking-young/20180621_2.csv"
@@ -19,3 +20,7 @@ for t in 20180518_1 20180621_2; do
     END { printf "%s: left %d, right %d strides, %d with a stride length of 0.5-2 m\n", t, n["left"], n["right"], ok }' \
     res/$t/strides.csv
 done
+"$GAITDYN" analyze -q --events-from foot --map "$M" "$A" -o feet --no-report > /dev/null
+"$GAITDYN" gyro -q --events-from foot --map "$M" "$A" -o feet.csv > /dev/null 2>&1
+cmp -s <(cut -d, -f1-9 feet/strides.csv) <(cut -d, -f1-9 feet.csv) && echo "--events-from foot: strides as gaitdyn gyro"
+awk -F, 'NR > 1 { n[$1]++ } END { printf "feet: left %d, right %d strides\n", n["left"], n["right"] }' feet.csv

@@ -3,7 +3,8 @@
 # Marpino Walking-dataset trial 20180518_1, integer counts (deg/s x 100, g x 10000),
 # time of day in ms, header names with leading blanks, a left-foot IMU at 50 Hz whose
 # samples are written twice, the right foot's last row repeated. One straight 5 m walk:
-# 4 strides per leg from the feet (foot rules).
+# the events from the shanks (a leg with a shank and a foot), 3 strides on the left and
+# 4 on the right; with --events-from foot from the feet (foot rules), 4 and 4.
 F="$DATA/marpino-walking-young/20180518_1.csv"
 [ -f "$F" ] || exit 77
 set -e
@@ -13,6 +14,9 @@ grep -E "events from|strides:" summary.txt
 awk -F, 'NR > 1 { n[$1]++ } END { printf "strides.csv: left %d, right %d\n", n["left"], n["right"] }' strides.csv
 # the stride from each foot's last contact into standing is terminal, and only it
 awk -F, 'NR > 1 { t += $20; last[$1] = $20 } END { printf "terminal: %d, the last of left %d, of right %d\n", t, last["left"], last["right"] }' strides.csv
+"$GAITDYN" gyro --events-from foot --map "$SRCDIR/examples/maps/marpino.json" "$F" -o feet.csv -q 2> /dev/null |
+  grep -E "events from|strides:"
+awk -F, 'NR > 1 { n[$1]++ } END { printf "feet.csv: left %d, right %d\n", n["left"], n["right"] }' feet.csv
 # a map naming a column the file does not have is refused
 sed 's/Gyro_read_z_5/Gyro_read_w_5/' "$SRCDIR/examples/maps/marpino.json" > bad.json
 "$GAITDYN" gyro --map bad.json "$F" -o s2.csv -q 2>&1 >/dev/null | sed 's/^.*marpino-walking-young\///' || true

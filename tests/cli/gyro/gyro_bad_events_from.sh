@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# --events-from takes shank or foot (gaitdyn gyro and analyze): a usage error, nothing written;
+# given last without its value, analyze names the option
+G=$(dirname "$0")/../lib/gyro_gen.awk
+awk -v dur=15 -f "$G" > walk.csv
+for v in knee Shank ""; do $GAITDYN gyro walk.csv -o strides.csv --events-from "$v"; echo "exit $?"; done
+$GAITDYN analyze walk.csv -o res --events-from thigh; echo "exit $?"
+$GAITDYN analyze walk.csv -o res --events-from; echo "exit $?"
+[ -e strides.csv ] || [ -e res ] && { echo "output left behind"; exit 9; }
+exit 0
