@@ -11,7 +11,8 @@
  *  - heel strike after a swing: the start of the heel's rise (back from its
  *    10 %-of-rise crossing to within max(3 noise SD, 3 % of the rise) of the
  *    minimum before it), interpolated; a rise under 4 noise SD or 20 counts
- *    is not timed (NaN);
+ *    is not timed (NaN); for comparison, the same rise's crossings of 5, 20
+ *    and 50 % of it (hs_at);
  *  - toe-off before a swing: the toe's fall after its push-off peak through
  *    a fraction (to_thr) of (peak − the toe's floor in that swing).
  * Windows are in seconds (the data are at 100 Hz; a resampled or
@@ -31,6 +32,8 @@
 #define MAXSW 24
 #define NTHR 4
 static const double to_thr[NTHR] = {0.10, 0.05, 0.20, 0.30}; /* [0] is the reference */
+#define NHSQ 3
+static const double hs_q[NHSQ] = {0.05, 0.20, 0.50}; /* the heel's rise timed at other levels, for comparison */
 
 /* one foot's reference: swings [start, end) in samples, HS and TO times (NaN: not timed) */
 typedef struct footRef {
@@ -38,6 +41,7 @@ typedef struct footRef {
   double sw0[MAXSW], sw1[MAXSW];       /* samples: swing start (toe release run) and end */
   int nhs, nto;
   double hs[MAXREF], to[NTHR][MAXREF]; /* s */
+  double hs_at[NHSQ][MAXREF];          /* s: the heel's crossing of hs_q of its rise (NaN where hs is) */
   double lift, land;                   /* s: first lift-off, final landing (not scored) */
   double first_land;                   /* s: end of the first swing (the initiation step's landing) */
   double last_lift;                    /* s: start of the final swing (its end is the final landing) */
@@ -86,26 +90,53 @@ static inline double noise_sd(const double* x, size_t a, size_t b) {
 /* samples in t seconds at rate */
 static inline size_t ref_samples(double t, double rate) { return (size_t)lround(t * rate); }
 
-/* heel onset after a swing [s0, e) (heel peak within −0.15..+0.35 s of e); NaN when the heel does
- * not rise clearly */
-static inline double heel_onset(const double* h, size_t n, size_t s0, size_t e, double rate, double t0) {
+/* the heel's rise after a swing ending at e: its peak within −0.15..+0.35 s of e (*pk), the minimum
+ * before it (*fl), from *a; 0 when the heel does not rise clearly (under 4 noise SD, sd, or 20
+ * counts) */
+static inline int heel_rise(const double* h, size_t n, size_t e, double sd, double rate, size_t* a, size_t* pk,
+                            double* fl) {
   size_t wb = ref_samples(0.15, rate), wa = ref_samples(0.35, rate);
-  size_t a = e > wb ? e - wb : 0, b = e + wa < n ? e + wa : n;
-  size_t pk = a;
-  for (size_t i = a; i < b; i++)
-    if (h[i] > h[pk]) pk = i;
-  double fl = minv(h, a, pk + 1);
-  double amp = h[pk] - fl, sd = noise_sd(h, s0, e);
-  if (!(amp > 4.0 * sd) || amp < 20.0) return NAN;
-  double l10 = fl + 0.1 * amp;
+  size_t b = e + wa < n ? e + wa : n;
+  *a = e > wb ? e - wb : 0, *pk = *a;
+  for (size_t i = *a; i < b; i++)
+    if (h[i] > h[*pk]) *pk = i;
+  *fl = minv(h, *a, *pk + 1);
+  double amp = h[*pk] - *fl;
+  return amp > 4.0 * sd && amp >= 20.0;
+}
+
+/* the first sample c of the rise at or above level, back from the peak pk (not before a) */
+static inline size_t rise_first(const double* h, size_t a, size_t pk, double level) {
   size_t c = pk;
-  while (c > a && h[c - 1] >= l10) c--; /* h[c] first >= l10 on the rise */
+  while (c > a && h[c - 1] >= level) c--;
+  return c;
+}
+
+/* heel onset after a swing [s0, e) (heel_rise); NaN when the heel does not rise clearly */
+static inline double heel_onset(const double* h, size_t n, size_t s0, size_t e, double rate, double t0) {
+  double sd = noise_sd(h, s0, e), fl;
+  size_t a, pk;
+  if (!heel_rise(h, n, e, sd, rate, &a, &pk, &fl)) return NAN;
+  double amp = h[pk] - fl;
+  size_t c = rise_first(h, a, pk, fl + 0.1 * amp);
   double lo = fl + fmax(3.0 * sd, 0.03 * amp);
   size_t o = c;
   while (o > a && h[o] > lo) o--;
   if (o + 1 > c || h[o + 1] == h[o]) return t0 + (double)o / rate;
   double f = (lo - h[o]) / (h[o + 1] - h[o]);
   return t0 + ((double)o + fmin(fmax(f, 0.0), 1.0)) / rate;
+}
+
+/* the same rise's crossing of fl + q·(peak − fl), interpolated; NaN as heel_onset */
+static inline double heel_crossing(const double* h, size_t n, size_t s0, size_t e, double q, double rate,
+                                   double t0) {
+  double sd = noise_sd(h, s0, e), fl;
+  size_t a, pk;
+  if (!heel_rise(h, n, e, sd, rate, &a, &pk, &fl)) return NAN;
+  double lv = fl + q * (h[pk] - fl);
+  size_t c = rise_first(h, a, pk, lv);
+  if (c == a || h[c] == h[c - 1]) return t0 + (double)c / rate;
+  return t0 + ((double)c - 1.0 + (lv - h[c - 1]) / (h[c] - h[c - 1])) / rate;
 }
 
 /* toe release before the swing [s0, s1): the fall after the push-off peak (within 0.8 s before
@@ -165,6 +196,8 @@ static inline void foot_reference(footRef* R, const double* h, const double* p, 
     for (int k = 0; k + 1 < R->nsw; k++) { /* HS after swings 0..nsw-2 */
       double t = heel_onset(h, n, (size_t)R->sw0[k], (size_t)R->sw1[k], rate, t0);
       if (isnan(t)) R->untimed_hs++;
+      for (int q = 0; q < NHSQ; q++)
+        R->hs_at[q][R->nhs] = heel_crossing(h, n, (size_t)R->sw0[k], (size_t)R->sw1[k], hs_q[q], rate, t0);
       R->hs[R->nhs++] = t;
     }
     for (int k = 1; k < R->nsw; k++) { /* TO before swings 1..nsw-1 */

@@ -154,6 +154,9 @@ int main(void) {
   /* heel strikes by three sensors at the same contacts, grouped by foot: [the shank accelerometer's
    * impact peak, the foot IMU's heel strike][gyroscope − pressure, gyroscope − third, pressure − third] */
   static tomStats hs_hat[2][3], st_hat[2][3]; /* the same for the stride times between them */
+  /* the heel's rise timed at its onset [0] and at hs_q [1..NHSQ]: the shank gyroscope's heel strikes
+   * against each, and the hat with the foot IMU third */
+  static tomStats lvl[NHSQ + 1], lvl_hat[NHSQ + 1][3], lvl_st[NHSQ + 1][3];
   static tomStats term_hs[NVAR]; /* the termination contact's heel strike from the final landing */
   /* toe-off markers (to_markers.h) of thigh + shank [0] and shank only [1] against the toe release at
    * each threshold [0..NTHR) and the foot IMU's toe-off [NTHR], grouped by foot */
@@ -252,6 +255,11 @@ int main(void) {
         int foot = (int)tr * 2 + s;
         for (int k = 0; k < R->nhs && v == 1; k++) shank_hs[s][k] = mhs[k];
         if (v == 3) hat_add(hs_hat[1], st_hat[1], foot, shank_hs[s], R->hs, mhs, R->nhs); /* the foot IMU third */
+        for (int q = 0; q <= NHSQ; q++) {
+          const double* at = q ? R->hs_at[q - 1] : R->hs;
+          for (int k = 0; k < R->nhs && v == 1; k++) tom_add(&lvl[q], foot, isnan(at[k]) ? NAN : mhs[k] - at[k]);
+          if (v == 3) hat_add(lvl_hat[q], lvl_st[q], foot, shank_hs[s], at, mhs, R->nhs);
+        }
         if (v == 1 && f.n) {
           double lag = 0, imp[MAXREF];
           int nl = 0;
@@ -339,6 +347,21 @@ int main(void) {
          "GD_FOOT from the feet on %d\n", full_same, MARPINO_NTRIAL, full_foot);
   GD_CHECK_EQ_INT(full_same, (int)MARPINO_NTRIAL);
   GD_CHECK_EQ_INT(full_foot, (int)MARPINO_NTRIAL);
+  /* the heel strike's per-foot offset is no artefact of where the rise is timed */
+  printf("the heel pressure's rise timed otherwise, shank only (bias / SD within a foot / SD of the feet's means, ms; "
+         "own SD of the pressure's timing in the hat with the foot IMU, all and within a foot):\n");
+  for (int q = 0; q <= NHSQ; q++) {
+    tomSummary t = tom_summary(&lvl[q]);
+    tomSummary ab = tom_summary(&lvl_hat[q][0]), ac = tom_summary(&lvl_hat[q][1]), bc = tom_summary(&lvl_hat[q][2]);
+    double x[2][3];
+    hat3(x, &ab, &ac, &bc);
+    char name[32];
+    snprintf(name, sizeof name, q ? "%.0f %% of the rise" : "onset (the reference)", q ? 100 * hs_q[q - 1] : 0.0);
+    printf("  %-22s n %3d: %+6.1f / %4.1f / %4.1f; hat %4.1f (%4.1f)\n", name, t.n, 1e3 * t.bias, 1e3 * t.within,
+           1e3 * t.across, 1e3 * x[0][1], 1e3 * x[1][1]);
+    GD_CHECK_MSG(t.n >= 140 && t.across > 0.018 && x[0][1] > 0.015, "%s: feet's means %.1f ms, hat %.1f ms", name,
+                 1e3 * t.across, 1e3 * x[0][1]);
+  }
   printf("per foot (%d feet), SD across feet of the mean offset of the shank gyroscope's heel strike: from the heel "
          "pressure %.1f ms, from the shank accelerometer's impact peak %.1f ms\n",
          nfoot, 1e3 * sd_of(off_pr, nfoot), 1e3 * sd_of(off_acc, nfoot));
