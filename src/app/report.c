@@ -786,6 +786,8 @@ static const char* const result_keys[][2] = {
     {"normative.walking_speed_method", "walking speed from"},
     {"normative.dimensionless_speed", "dimensionless walking speed v/√(g·L), L hip to ankle"},
     {"trial.strides", "complete strides"},
+    {"events.left.sensor", "left leg, the gyroscope its events come from"},
+    {"events.right.sensor", "right leg, the gyroscope its events come from"},
     {"trial.stride_time_s", "stride time (s)"},
     {"trial.cadence_steps_min", "cadence (steps/min)"},
     {"trial.stride_length_m", "stride length (m)"},

@@ -24,3 +24,9 @@ done
 "$GAITDYN" gyro -q --events-from foot --map "$M" "$A" -o feet.csv > /dev/null 2>&1
 cmp -s <(cut -d, -f1-9 feet/strides.csv) <(cut -d, -f1-9 feet.csv) && echo "--events-from foot: strides as gaitdyn gyro"
 awk -F, 'NR > 1 { n[$1]++ } END { printf "feet: left %d, right %d strides\n", n["left"], n["right"] }' feet.csv
+# the report names the sensor each leg's events come from
+"$GAITDYN" report res/20180518_1 -o shank.html > /dev/null 2>&1
+"$GAITDYN" report feet -o feet.html > /dev/null 2>&1
+for h in shank feet; do
+  grep -o '[a-z]* leg, the gyroscope its events come from</th><td>[a-z]*' $h.html | sed "s/^/$h.html: /; s/<\/th><td>/: /"
+done
