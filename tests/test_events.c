@@ -446,6 +446,21 @@ static void test_refine_impact(void) {
   /* the gyroscope alone: spacing off by the jitter (what the refinement removes) */
   GD_CHECK(fabs((orig[4].time - orig[0].time) - (c[1] - c[0])) > 0.015);
 
+  /* the leg's events keep their order: a right toe-off 5 ms after the second heel strike (which
+   * the impact moves 12 ms later) keeps that heel strike where it was */
+  {
+    gdEvent e2[4 * NIMP + 1];
+    memcpy(e2, orig, ne * sizeof *e2);
+    double h1 = orig[4].time;
+    e2[ne] = (gdEvent){.time = h1 + 0.005, .index = 0, .type = GD_EVENT_TO, .side = GD_RIGHT};
+    gd_events_sort(e2, ne + 1);
+    size_t nr2 = 0;
+    GD_CHECK_EQ_INT(gd_events_refine_hs_impact(e2, ne + 1, GD_RIGHT, acc, NS, t0, rate, 0.03, 0.06, &nr2), GD_OK);
+    int stayed = 0;
+    for (size_t e = 0; e <= ne; e++) stayed |= e2[e].type == GD_EVENT_HS && e2[e].side == GD_RIGHT && e2[e].time == h1;
+    GD_CHECK(stayed && nr2 == NIMP - 1);
+  }
+
   /* errors: no accelerometer, empty window, NaN inside an impact window; no heel strike is fine */
   GD_CHECK_EQ_INT(gd_events_refine_hs_impact(ev, ne, GD_RIGHT, NULL, NS, t0, rate, 0.03, 0.06, &nr), GD_ERR_ARG);
   GD_CHECK_EQ_INT(gd_events_refine_hs_impact(ev, ne, GD_RIGHT, acc, NS, t0, rate, 0.03, 0.0, &nr), GD_ERR_ARG);

@@ -77,6 +77,28 @@ static void one_class(int cls) {
   memcpy(ev, before, sizeof ev);
   GD_CHECK_EQ_INT(gd_events_refine_to_knee(ev, nev, GD_LEFT, ws, wt, N, 0.0, RATE, NULL, &moved), GD_OK);
   GD_CHECK(moved == 0 && !memcmp(ev, before, nev * sizeof *ev));
+  /* the leg's events keep their order: with another event of the leg between a toe-off's valley
+   * and its knee peak (a stance shorter than the search reaches back), that toe-off stays */
+  gdEvent refined[64];
+  memcpy(refined, ev, sizeof ev);
+  GD_CHECK_EQ_INT(gd_events_refine_to_knee(refined, nev, GD_RIGHT, ws, wt, N, 0.0, RATE, NULL, &moved), GD_OK);
+  for (size_t e = 0; e < nev; e++) {
+    if (before[e].type != GD_EVENT_TO || fabs(refined[e].time - before[e].time) < 0.002) continue;
+    gdEvent with[65];
+    memcpy(with, before, nev * sizeof *with);
+    double mid = 0.5 * (refined[e].time + before[e].time);
+    with[nev] = (gdEvent){.time = mid, .index = lround(mid * RATE), .type = GD_EVENT_HS, .side = GD_RIGHT};
+    gd_events_sort(with, nev + 1);
+    size_t moved_w = 0;
+    GD_CHECK_EQ_INT(gd_events_refine_to_knee(with, nev + 1, GD_RIGHT, ws, wt, N, 0.0, RATE, NULL, &moved_w), GD_OK);
+    int stayed = 0;
+    for (size_t j = 0; j <= nev; j++) {
+      stayed |= with[j].type == GD_EVENT_TO && with[j].time == before[e].time;
+      if (j > 0) GD_CHECK(with[j].time >= with[j - 1].time);
+    }
+    GD_CHECK(stayed && moved_w == moved - 1);
+    break;
+  }
 }
 
 int main(void) {

@@ -407,6 +407,21 @@ static double impact_peak(const double* acc, size_t n, size_t lo, size_t hi, dou
   return t0 + ((double)best + frac) / rate_hz;
 }
 
+/* the times of the leg's events just before and just after ev[e] in ev (−∞ / +∞: none) */
+static void leg_neighbours(const gdEvent* ev, size_t nev, size_t e, int side, double* before, double* after) {
+  *before = -INFINITY, *after = INFINITY;
+  for (size_t j = e; j-- > 0;)
+    if (ev[j].side == side) {
+      *before = ev[j].time;
+      break;
+    }
+  for (size_t j = e + 1; j < nev; j++)
+    if (ev[j].side == side) {
+      *after = ev[j].time;
+      break;
+    }
+}
+
 gdStatus gd_events_refine_hs_impact(gdEvent* ev, size_t nev, int side, const double* acc, size_t n,
                                     double t0, double rate_hz, double before_s, double after_s,
                                     size_t* n_refined) {
@@ -444,7 +459,11 @@ gdStatus gd_events_refine_hs_impact(gdEvent* ev, size_t nev, int side, const dou
   k = 0;
   for (size_t e = 0; e < nev; e++) {
     if (ev[e].side != side || ev[e].type != GD_EVENT_HS) continue;
-    if (!isnan(peak[k])) {
+    double tb, ta;
+    leg_neighbours(ev, nev, e, side, &tb, &ta);
+    /* the leg's events keep their order (a heel strike next to another event of the leg, as on a
+     * stance or a swing shorter than the window, stays) */
+    if (!isnan(peak[k]) && peak[k] - med > tb && peak[k] - med < ta) {
       ev[e].time = peak[k] - med;
       double idx = floor((ev[e].time - t0) * rate_hz + 0.5);
       ev[e].index = idx < 0 ? 0 : idx > (double)(n - 1) ? (long)(n - 1) : (long)idx;
@@ -534,9 +553,13 @@ gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, const doubl
     size_t lo = i > before + margin ? i - before - margin : 0, hi = end + 2 + margin < n ? end + 2 + margin : n;
     st = knee_window(ws, wt, w_shank, w_thigh, lo, hi, rate_hz, s);
     if (st != GD_OK) break;
-    double k = knee_peak(ws, wt, i - lo, end - lo, before);
+    double k = knee_peak(ws, wt, i - lo, end - lo, before), tb, ta;
     if (isnan(k)) continue;
     k += (double)lo;
+    /* the leg's events keep their order: a peak at or before the previous one (the contact of a
+     * stance shorter than the search's reach back) or at or after the next leaves the toe-off */
+    leg_neighbours(ev, nev, e, side, &tb, &ta);
+    if (!(t0 + k / rate_hz > tb && t0 + k / rate_hz < ta)) continue;
     ev[e].time = t0 + k / rate_hz;
     ev[e].index = lround(k);
     if (n_refined) (*n_refined)++;

@@ -133,7 +133,9 @@ GD_API gdStatus gd_events_detect(gdEvent* ev, size_t cap, size_t* nev, const dou
  * follows it by the heel pad's and shoe's compression); the leg's median
  * lag of those peaks behind their HS is then removed, so the gyroscope
  * keeps the absolute timing and the impact gives the timing from stride to
- * stride. HS times and indices change; the events are re-sorted
+ * stride. A heel strike whose refined time would not lie strictly between
+ * the leg's events before and after it in ev stays (a leg's events keep
+ * their order). HS times and indices change; the events are re-sorted
  * (gd_events_sort) and strides must be assembled afterwards. *n_refined
  * (nullable): heel strikes refined. Errors: GD_ERR_ARG (NULL, n < 3, rate
  * or window not positive), GD_ERR_NONFINITE (NaN in acc in a window),
@@ -166,7 +168,8 @@ GD_API gdStatus gd_events_refine_hs_impact(gdEvent* ev, size_t nev, int side, co
  * n samples at rate_hz from t0, both low-passed as the detector does (s->ev_lowpass_hz; 0: used as
  * given; s NULL: defaults), each over its search window and GD_TO_KNEE_MARGIN_S either side (the
  * scratch is two such windows, not the recording). Toe-offs with no zero crossing before their MS
- * are left. The events are
+ * are left, and so are those whose peak would not lie strictly between the leg's events before
+ * and after them in ev (a leg's events keep their order). The events are
  * re-sorted (gd_events_sort); assemble strides afterwards. *n_refined (nullable): toe-offs moved.
  * Errors: GD_ERR_ARG (NULL, n < 8, rate not positive), GD_ERR_NONFINITE (NaN in a rate),
  * GD_ERR_NOMEM. Measured (thigh + shank): on 19 real walks against the 30 % toe-pressure release,
