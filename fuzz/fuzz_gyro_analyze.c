@@ -15,11 +15,14 @@
  *            bits 3-4 stride-length method (auto, chord, fk, both), bit 5
  *            human settings (rocker), bit 6 t0 = 1000 s (else 0), bit 7 one
  *            non-finite sample (NaN, or +Inf when the repeat byte is odd)
- *   byte 3   the sample block is repeated 1 + b times (a short input makes a
- *            long, periodic recording), at most GD_FUZZ_MAX_N samples
- *   then     samples: per sample, per sensor (left thigh, left shank or foot,
- *            right thigh, right shank or foot; present ones only), per axis present, an
- *            int16 scaled to ±1000 deg/s.
+ *   byte 3   bits 0-6: the sample block is repeated 1 + b times (a short input
+ *            makes a long, periodic recording), at most GD_FUZZ_MAX_N samples;
+ *            bit 7: each leg has both a shank and a foot sensor, its events from
+ *            the foot when byte 0 is odd (gdGaitSettings.events_from), else
+ *            from the shank
+ *   then     samples: per sample, per sensor (left thigh, left shank, left foot,
+ *            right thigh, right shank, right foot; present ones only), per axis
+ *            present, an int16 scaled to ±1000 deg/s.
  * Properties: a refusal has a status text and leaves the result zeroed
  * (ASan reports anything left allocated); GD_ERR_ARG only for a recording
  * shorter than 2 s, GD_ERR_NONFINITE only for a non-finite sample; a result
@@ -55,6 +58,7 @@ typedef struct {
   double* buf[2][GD_NSEG];
   int nonfinite; /* a NaN or Inf was put in */
   int hinge, method, human;
+  int events_from; /* gdGaitSettings.events_from */
 } FuzzRec;
 
 static void rec_free(FuzzRec* f) {
@@ -74,9 +78,12 @@ static int decode(FuzzRec* f, const uint8_t* d, size_t size) {
   int naxes = (d[1] >> 4) & 3;
   if (naxes == 0) naxes = 3;
   int ev = d[0] & 1 ? GD_FOOT : GD_SHANK; /* the event sensor of each leg */
+  int both = d[3] >> 7;                    /* and the other one too */
+  f->events_from = both ? ev : GD_SHANK;
   int present[2][GD_NSEG] = {{0}};
   present[0][GD_THIGH] = (legs & 1) && (d[1] & 4), present[0][ev] = legs & 1;
   present[1][GD_THIGH] = (legs & 2) && (d[1] & 8), present[1][ev] = (legs & 2) != 0;
+  for (int s = 0; s < 2 && both; s++) present[s][GD_SHANK] = present[s][GD_FOOT] = present[s][ev];
   in->axis_given = (d[1] >> 6) & 1;
   int ax = d[2] & 3;
   if (ax == 3) ax = 2;
@@ -91,7 +98,7 @@ static int decode(FuzzRec* f, const uint8_t* d, size_t size) {
   size_t row = (size_t)nsens * (size_t)naxes * 2;
   size_t nblock = (size_t)(size - 4) / row;
   if (nblock == 0) return 0;
-  size_t reps = (size_t)d[3] + 1, n = nblock * reps;
+  size_t reps = (size_t)(d[3] & 127) + 1, n = nblock * reps;
   if (n > GD_FUZZ_MAX_N) n = GD_FUZZ_MAX_N;
   in->n = n;
   const uint8_t* p = d + 4;
@@ -180,10 +187,12 @@ static void check_result(const gdGaitResult* r, const FuzzRec* f) {
   GD_FUZZ_REQUIRE(isfinite(r->still_s) && r->still_s >= 0 && r->still_s <= (double)in->n * dt + 1e-9);
   /* sensors: present as given (a thigh only with its shank); a leg with a
    * shank or a foot has unit axes, finite bias and rates, and its events
-   * from the foot if it has one */
+   * from the shank if it has one (from the foot first with events_from
+   * GD_FOOT) */
   for (int s = 0; s < 2; s++) {
-    int leg = in->gyro[s][GD_SHANK] != NULL || in->gyro[s][GD_FOOT] != NULL;
-    int want = in->gyro[s][GD_FOOT] ? GD_FOOT : in->gyro[s][GD_SHANK] ? GD_SHANK : 0;
+    int sh = in->gyro[s][GD_SHANK] != NULL, ft = in->gyro[s][GD_FOOT] != NULL, leg = sh || ft;
+    int first = f->events_from == GD_FOOT ? ft : sh;
+    int want = !leg ? 0 : first ? f->events_from : f->events_from == GD_FOOT ? GD_SHANK : GD_FOOT;
     GD_FUZZ_REQUIRE(r->event_segment[s] == want);
     for (int g = 0; g < GD_NSEG; g++) {
       const gdGaitSensor* G = &r->sensor[s][g];
@@ -200,7 +209,12 @@ static void check_result(const gdGaitResult* r, const FuzzRec* f) {
       GD_FUZZ_REQUIRE(G->bias_method == GD_BIAS_STATIONARY || G->bias_method == GD_BIAS_PERIODIC ||
                       G->bias_method == GD_BIAS_MEDIAN);
       GD_FUZZ_REQUIRE(G->n_still <= in->n);
-      for (size_t i = 0; i < in->n; i++) GD_FUZZ_REQUIRE(isfinite(r->w[s][g][i]));
+      /* the sagittal rate is the sensor's rate less its bias on its axis, every sample filled */
+      const double *x = in->gyro[s][g], *b = G->bias;
+      for (size_t i = 0; i < in->n; i++) {
+        double p = a[0] * (x[3 * i] - b[0]) + a[1] * (x[3 * i + 1] - b[1]) + a[2] * (x[3 * i + 2] - b[2]);
+        GD_FUZZ_REQUIRE(isfinite(r->w[s][g][i]) && fabs(r->w[s][g][i] - p) <= 1e-9 * (1.0 + fabs(p)));
+      }
     }
   }
   /* events: valid, inside the signal (sub-sample: half a sample beyond), time order overall */
@@ -400,6 +414,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   gdGaitSettings gs = gd_gait_default_settings;
   gs.hinge = f.hinge;
+  gs.events_from = f.events_from;
   gdGaitResult r, r2;
   memset(&r, 0xA5, sizeof r); /* overwritten whatever it held */
   gdStatus st = gd_gait_analyze(&r, &f.in, &gs);
@@ -448,7 +463,9 @@ static void put16(FILE* o, double w) {
 }
 
 /* one seed: rate byte (odd: the shank rates go in as foot sensors), layout,
- * options, repeat 0; all four sensors, naxes axes */
+ * options, repeat 0; all four sensors, naxes axes. foot 2: each leg's shank
+ * rates go in as its shank and, again, as its foot (byte 3 bit 7), the events
+ * from the shank */
 static void write_seed(const char* dir, const char* name, const gdSynthSettings* ss, int naxes, uint8_t b2,
                        int foot) {
   gdSynthTrial tr;
@@ -458,14 +475,15 @@ static void write_seed(const char* dir, const char* name, const gdSynthSettings*
   FILE* o = fopen(path, "wb");
   if (o) {
     double b0 = (ss->rate_hz - 20.0) * 255.0 / 480.0;
-    fputc(((int)lround(b0) & ~1) | (foot ? 1 : 0), o);
+    fputc(((int)lround(b0) & ~1) | (foot == 1 ? 1 : 0), o);
     fputc(3 | 4 | 8 | ((naxes & 3) << 4), o);
     fputc(b2, o);
-    fputc(0, o);
+    fputc(foot == 2 ? 128 : 0, o);
     size_t n = tr.n < 2400 ? tr.n : 2400; /* ~58 KB at 4 × 3 axes: under run_fuzz.sh's max_len */
+    if (foot == 2 && n > 1600) n = 1600; /* 6 × 3 axes */
     for (size_t i = 0; i < n; i++)
       for (int s = 0; s < 2; s++)
-        for (int g = 0; g < 2; g++) {
+        for (int g = 0; g < (foot == 2 ? 3 : 2); g++) {
           const gdSynthSegment* seg = g == GD_THIGH ? &tr.leg[s].thigh : &tr.leg[s].shank;
           for (int k = 0; k < naxes; k++) put16(o, naxes == 1 ? seg->gyro[i] : seg->gyro3[3 * i + (size_t)k]);
         }
@@ -494,6 +512,8 @@ int LLVMFuzzerInitialize(int* argc, char*** argv) {
     write_seed(dir, name, &ss, 3, (uint8_t)(k << 3), 0);
     snprintf(name, sizeof name, "synth-%.1f-3axis-foot", speeds[k]);
     write_seed(dir, name, &ss, 3, (uint8_t)(k << 3), 1);
+    snprintf(name, sizeof name, "synth-%.1f-3axis-shank-and-foot", speeds[k]);
+    write_seed(dir, name, &ss, 3, (uint8_t)(k << 3), 2);
     gdSynthSettings sh = gd_synth_human_settings;
     sh.speed = speeds[k];
     sh.rate_hz = rates[(k + 1) % 3];
