@@ -57,7 +57,7 @@ static void help(FILE* f) {
           "                                          the foot, docs/gyro.md 3.2; with both: see\n"
           "                                          --events-from)\n"
           "  {left,right}_{thigh,shank,foot}_acc_{x,y,z}_m_s2   a 3-axis foot accelerometer gives\n"
-          "                                          the stride length of a leg without a shank\n"
+          "                                          the stride length of a leg without a thigh\n"
           "                                          (zero-velocity updates); a shank one times the\n"
           "                                          heel strikes with --hs-impact; others are unused\n"
           "  NaN runs up to %.1f s are interpolated; longer ones are an error.\n\n"
@@ -391,8 +391,9 @@ int gd_cmd_gyro(int argc, char** argv) {
     }
   }
 
-  /* legs with a 3-axis foot gyroscope and accelerometer but no shank: stride
-   * length from the foot IMU by zero-velocity updates (zupt.h) */
+  /* legs with a 3-axis foot gyroscope and accelerometer but no thigh and
+   * shank pair: stride length from the foot IMU by zero-velocity updates
+   * (zupt.h) */
   size_t nzupt = 0;
   if (!sp) {
     sp = calloc(r.nst + 1, sizeof *sp);
@@ -404,9 +405,9 @@ int gd_cmd_gyro(int argc, char** argv) {
     fprintf(stderr, "%s: %s: foot stride length failed: %s\n", CMD, in, gd_status_str(st));
     goto done;
   }
-  if (nzupt && (!r.w[0][GD_SHANK] && !r.w[1][GD_SHANK]))
+  if (nzupt && (!r.w[0][GD_THIGH] && !r.w[1][GD_THIGH]))
     sl_note = NULL; /* every measured leg is a foot: its lengths are there */
-  if (nzupt) printf("stride length of the foot-only legs: foot IMU, zero-velocity updates (%zu strides)\n", nzupt);
+  if (nzupt) printf("stride length of the legs without a thigh: foot IMU, zero-velocity updates (%zu strides)\n", nzupt);
 
   /* outputs: strides, events, JSON, summary */
   if (write_strides(out, &r, sp)) goto done;

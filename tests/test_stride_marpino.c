@@ -200,21 +200,23 @@ typedef struct totals {
   int feet;
   double steps_first[2], steps_last[2]; /* ZUPT first/last move in steps: [1] lead/close, [0] other */
   int n_first[2], n_last[2];
-  ratio chord_z, alt_z, fk_z, both_z, user_z, end_z, fk_ok, both_ok;
+  ratio chord_z, alt_z, fk_z, both_z, user_z, user_sf, end_z, fk_ok, both_ok;
   int thigh_fwd;                    /* feet whose thigh turns forward in stance */
   int thigh_wrong;                  /* feet whose thigh turns backward in initial swing (sign wrong) */
   int thigh_stance_sign;            /* feet signed by the stance rule (GD_SIGN_STANCE) */
   double ext_min, swing_min;        /* rad, least thigh extension in stance, least initial-swing flexion */
   int ends, flagged[2];             /* strides into standing; flagged: [0] complete, [1] into standing */
   double after[2];                  /* rad/s, footWalk.after over all feet */
-  int user_n;
+  int user_n, user_sf_n;
   double lr[2];                     /* m, sums of D_left − D_right: [1] walks with the 50 Hz left foot */
   int nlr[2];
 } totals;
 
 /* (b) through the user path: gd_zupt_gait on the foot-only pipeline's own strides and events,
  * matched to the walking contacts by heel strike (within 0.15 s) */
-static void user_path(totals* T, const footWalk* F, const gdGaitResult* rf, const gdGaitRecording* rec,
+/* gd_zupt_gait on a pipeline result rf (the path of `gaitdyn gyro`), matched to the ZUPT over the
+ * thigh + shank stances (F->zupt): into *z, its strides counted in *n */
+static void user_path(ratio* z, int* n, const footWalk* F, const gdGaitResult* rf, const gdGaitRecording* rec,
                       int side) {
   gdSpatial* zs = calloc(rf->nst + 1, sizeof *zs);
   if (!zs) return;
@@ -223,10 +225,10 @@ static void user_path(totals* T, const footWalk* F, const gdGaitResult* rf, cons
   GD_CHECK(gd_zupt_gait(zs, &nz, rf, rec, NULL) == GD_OK);
   for (size_t j = 0; j < rf->nst; j++) {
     if (rf->st[j].side != side || !isfinite(zs[j].stride_length)) continue;
-    T->user_n++;
+    (*n)++;
     for (int k = 0; k + 1 < F->nc; k++)
       if (fabs(rf->st[j].hs_time - F->hs[k]) < 0.15 && fabs(rf->st[j].next_hs_time - F->hs[k + 1]) < 0.15)
-        ratio_add(&T->user_z, &zs[j].stride_length, &F->zupt[k + 1], 1);
+        ratio_add(z, &zs[j].stride_length, &F->zupt[k + 1], 1);
   }
   free(zs);
 }
@@ -307,9 +309,11 @@ static int analyse(const gdSensorMap* map, const char* name, const double L[2][2
   GD_CHECK_MSG(st == GD_OK, "%s", err);
   if (st != GD_OK) return 0;
   gdGaitInput ints = only(&rec, 1 << GD_THIGH | 1 << GD_SHANK), infoot = only(&rec, 1 << GD_FOOT);
-  gdGaitResult r, rf;
+  gdGaitInput insf = only(&rec, 1 << GD_SHANK | 1 << GD_FOOT); /* no thigh: events from the shank */
+  gdGaitResult r, rf, rsf;
   int ok = gd_gait_analyze(&r, &ints, NULL) == GD_OK;
   if (ok && gd_gait_analyze(&rf, &infoot, NULL) != GD_OK) gd_gait_free(&r), ok = 0;
+  if (ok && gd_gait_analyze(&rsf, &insf, NULL) != GD_OK) gd_gait_free(&r), gd_gait_free(&rf), ok = 0;
   GD_CHECK_MSG(ok, "%s: gd_gait_analyze", name);
   if (!ok) {
     gd_gait_recording_free(&rec);
@@ -330,11 +334,13 @@ static int analyse(const gdSensorMap* map, const char* name, const double L[2][2
     foot_events(&F[s], &r, s);
     foot_strides(&F[s], &r, sp[0], sp[1], s);
     GD_CHECK(foot_zupt(&F[s], &rec, rf.sensor[s][GD_FOOT].bias, s) == GD_OK);
-    user_path(T, &F[s], &rf, &rec, s);
+    user_path(&T->user_z, &T->user_n, &F[s], &rf, &rec, s);
+    GD_CHECK(rsf.event_segment[s] == GD_SHANK);
+    user_path(&T->user_sf, &T->user_sf_n, &F[s], &rsf, &rec, s);
   }
   ok = sp[0] && sp[1];
   free(sp[0]), free(sp[1]);
-  gd_gait_free(&r), gd_gait_free(&rf);
+  gd_gait_free(&r), gd_gait_free(&rf), gd_gait_free(&rsf);
   gd_gait_recording_free(&rec);
   return ok;
 }
@@ -385,6 +391,8 @@ int main(void) {
          T.ends, T.flagged[0], T.strides);
   printf("  ZUPT by gd_zupt_gait on the foot-only pipeline: %d strides; on %d matched: %.4f +- %.4f of the above\n",
          T.user_n, T.user_z.n, ratio_mean(&T.user_z), ratio_sd(&T.user_z));
+  printf("  ZUPT by gd_zupt_gait on the shank + foot pipeline (no thigh, events from the shank): %d strides; on %d "
+         "matched: %.4f +- %.4f of the above\n", T.user_sf_n, T.user_sf.n, ratio_mean(&T.user_sf), ratio_sd(&T.user_sf));
   printf("  ZUPT D left − right: %+.3f m on the %d walks with the 50 Hz left foot, %+.3f m on the other %d\n",
          T.lr[1] / T.nlr[1], T.nlr[1], T.lr[0] / T.nlr[0], T.nlr[0]);
   printf("  the pipeline's stride from the last contact into standing: %d of %d feet; chord / ZUPT last move %.3f "
@@ -432,5 +440,8 @@ int main(void) {
    * the same strides (gd_zupt_gait, the path of `gaitdyn gyro` for foot-only legs) */
   GD_CHECK_MSG(T.user_z.n >= 90 && fabs(ratio_mean(&T.user_z) - 1) <= 0.01, "user path %.4f over %d",
                ratio_mean(&T.user_z), T.user_z.n);
+  /* and a leg with a shank and a foot but no thigh gets it from the foot over the shank's strides */
+  GD_CHECK_MSG(T.user_sf.n >= 90 && fabs(ratio_mean(&T.user_sf) - 1) <= 0.01, "shank + foot path %.4f over %d",
+               ratio_mean(&T.user_sf), T.user_sf.n);
   return gd_test_result();
 }

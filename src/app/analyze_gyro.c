@@ -256,7 +256,7 @@ static void json_gyro_input(cJSON* root, const gdModel* m, const char* path, con
 /* stride length and velocity of the strides of r: from the thigh and shank
  * rates with the model's segment lengths when a leg has a thigh gyroscope
  * (human recordings: gd_spatial_human_settings), and by zero-velocity
- * updates of foot-only legs with a 3-axis accelerometer (zupt.h); *note says
+ * updates of the legs with a 3-axis foot IMU and no thigh (zupt.h); *note says
  * how (or why not) */
 static gdStatus gyro_stride_length(gdSpatial** spp, const char** note, const gdModel* m, const gdGaitResult* r,
                                    const gdGaitRecording* rec, const char* path, char* err, size_t err_sz) {
@@ -285,8 +285,8 @@ static gdStatus gyro_stride_length(gdSpatial** spp, const char** note, const gdM
   }
   size_t nz = 0;
   st = gd_zupt_gait(sp, &nz, r, rec, NULL);
-  if (st == GD_OK && nz && !r->w[0][GD_SHANK] && !r->w[1][GD_SHANK])
-    *note = "foot IMUs: zero-velocity updates (no thigh or shank)";
+  if (st == GD_OK && nz && !r->w[0][GD_THIGH] && !r->w[1][GD_THIGH])
+    *note = "foot IMUs: zero-velocity updates (no thigh)";
   if (st != GD_OK && st != GD_ERR_NOMEM)
     gdi_errf(err, err_sz, st, "%s: foot stride length failed: %s", path, gd_status_str(st));
   return st;

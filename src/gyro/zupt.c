@@ -211,8 +211,10 @@ gdStatus gd_zupt_gait(gdSpatial* res, size_t* count, const gdGaitResult* r,
   size_t measured = 0, n = r->n;
   for (int side = 0; side < 2 && st == GD_OK; side++) {
     const double* acc = rec->acc[side][GD_FOOT];
-    if (r->event_segment[side] != GD_FOOT || r->w[side][GD_SHANK] || in->naxes[side][GD_FOOT] != 3 ||
-        !acc || rec->acc_naxes[side][GD_FOOT] != 3)
+    /* a leg with a thigh and a shank has its stride length from them (spatial.h); the others, with
+     * a 3-axis foot IMU, from the foot over the leg's strides, whichever sensor timed them */
+    if (r->w[side][GD_THIGH] || !r->w[side][GD_FOOT] || in->naxes[side][GD_FOOT] != 3 || !acc ||
+        rec->acc_naxes[side][GD_FOOT] != 3)
       continue;
     gdStride* fs = gdi_malloc((r->nst + 1) * sizeof *fs);
     size_t* at = gdi_malloc((r->nst + 1) * sizeof *at);

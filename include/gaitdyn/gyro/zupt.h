@@ -64,10 +64,13 @@ GD_API gdStatus gd_zupt_strides(gdZuptStride* res, const gdStride* st, size_t ns
                                 const double* gyr, const double* acc, size_t n, double t0,
                                 double rate_hz, const gdZuptSettings* s);
 
-/* The stride lengths of the foot-only legs of a recording's pipeline result
- * r (gd_gait_analyze on rec->in): legs whose events come from a 3-axis foot
- * gyroscope, with a 3-axis foot accelerometer (rec->acc, the gyroscope's
- * frame) and no shank. For each stride r->st[j] of such a leg,
+/* The stride lengths of the legs of a recording's pipeline result r
+ * (gd_gait_analyze on rec->in) that have a 3-axis foot gyroscope with a
+ * 3-axis foot accelerometer (rec->acc, the gyroscope's frame) and no thigh
+ * and shank pair (whose stride length spatial.h gives): a foot alone, or a
+ * foot with a shank (the strides then timed by the shank; the zero-velocity
+ * windows lie inside their stances either way: docs/stride-length.md §9).
+ * For each stride r->st[j] of such a leg,
  * res[j].stride_length (m) and res[j].velocity (length / stride time, m/s)
  * are written (NaN where the integration has no next stance); everything
  * else in res[r->nst] is left as it is (start it with gd_spatial_init, or

@@ -4,7 +4,8 @@
 # time of day in ms, header names with leading blanks, a left-foot IMU at 50 Hz whose
 # samples are written twice, the right foot's last row repeated. One straight 5 m walk:
 # the events from the shanks (a leg with a shank and a foot), 3 strides on the left and
-# 4 on the right; with --events-from foot from the feet (foot rules), 4 and 4.
+# 4 on the right; with --events-from foot from the feet (foot rules), 4 and 4. Without the
+# thighs, the stride length comes from the foot IMUs.
 F="$DATA/marpino-walking-young/20180518_1.csv"
 [ -f "$F" ] || exit 77
 set -e
@@ -21,3 +22,10 @@ awk -F, 'NR > 1 { n[$1]++ } END { printf "feet.csv: left %d, right %d\n", n["lef
 sed 's/Gyro_read_z_5/Gyro_read_w_5/' "$SRCDIR/examples/maps/marpino.json" > bad.json
 "$GAITDYN" gyro --map bad.json "$F" -o s2.csv -q 2>&1 >/dev/null | sed 's/^.*marpino-walking-young\///' || true
 [ ! -e s2.csv ] && echo "nothing written"
+# the map without its thighs: shank and foot per leg, events from the shanks, stride length from
+# the foot IMUs (zero-velocity updates over the shank's strides)
+awk '/"(left|right)_thigh": \{/ { skip = 1 } skip { if ($0 ~ /^    \}/) skip = 0; next } { print }' \
+  "$SRCDIR/examples/maps/marpino.json" > nothigh.json
+"$GAITDYN" gyro --map nothigh.json "$F" -o sf.csv -q 2> /dev/null | grep -E "events from|zero-velocity"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "stride_length_m") c = i }
+  NR > 1 && $c > 0.5 && $c < 2.0 { ok++ } END { printf "sf.csv: %d strides of 0.5-2 m\n", ok }' sf.csv
