@@ -53,7 +53,7 @@
 #include "to_markers.h"
 
 
-#define NVAR 4 /* thigh + shank, shank only, shank refined by its accelerometer, the foot IMUs */
+#define NVAR 5 /* thigh + shank, shank only, shank refined by its accelerometer, the foot IMUs, shank + foot */
 /* the impact window around the gyroscope's heel strike (events.h) */
 #define IMPACT_BEFORE GD_HS_IMPACT_BEFORE_S
 #define IMPACT_AFTER GD_HS_IMPACT_AFTER_S
@@ -324,7 +324,8 @@ int main(void) {
            100 * to_thr[q], 1e3 * shift_sum[q] / (shift_n[q] ? shift_n[q] : 1), 1e3 * shift_max[q]);
   static const char* const vname[NVAR] = {"thigh + shank", "shank only",
                                           "shank only, heel strikes refined by the shank accelerometer's impact",
-                                          "foot IMUs, foot rules (the pressure's own sensor; not a shank result)"};
+                                          "foot IMUs, foot rules (the pressure's own sensor; not a shank result)",
+                                          "shank + foot, no thigh (events from the shank, toe-offs from the foot)"};
   for (int v = 0; v < NVAR; v++) {
     printf("%s:\n", vname[v]);
     print_stats("  ", "HS", &hs[v]);
@@ -448,6 +449,13 @@ int main(void) {
   /* the accelerometer's impact: closer heel strikes, steadier stride times than the gyroscope alone */
   GD_CHECK(mean_abs(&hs[2]) < 0.0195 && mean_abs(&hs[2]) < mean_abs(&hs[1]));
   GD_CHECK(stt[2].st_abs / stt[2].st_n < 0.0105);
+  /* shank + foot without a thigh: the shank's heel strikes exactly, the foot's toe-offs (today
+   * +6.3 / 25.4 ms against the 30 % release, the shank's valley -18.9 / 35.0 ms), none missed or
+   * extra from 10 to 30 % */
+  GD_CHECK(hs[4].n == hs[1].n && hs[4].sum == hs[1].sum && hs[4].missed == 0 && hs[4].extra == 0);
+  for (int q = 0; q < NTHR; q++)
+    if (to_thr[q] >= 0.10) GD_CHECK(to[4][q].missed == 0 && to[4][q].extra == 0);
+  GD_CHECK(fabs(bias(&to[4][3])) < 0.010 && sd(&to[4][3]) < sd(&to[1][3]) - 0.007);
   /* the two shank sensors agree foot by foot far better than either agrees with the heel pressure */
   GD_CHECK(nfoot == 38 && sd_of(off_acc, nfoot) < 0.5 * sd_of(off_pr, nfoot));
   /* toe-off markers (docs/gyro.md §4.2): every one found at every contact; the valley is the detector's

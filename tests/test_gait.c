@@ -247,6 +247,60 @@ static void test_foot(void) {
   GD_CHECK(same);
   gd_gait_free(&rs);
   gd_gait_free(&r);
+  /* the right leg with its shank and foot but no thigh: the shank's heel strikes, the foot's
+   * toe-offs (to_foot; 0: the shank's valleys); this foot turns as the shank 3 samples later, so
+   * its toe-offs are the shank's valleys 3 samples later */
+  double* late = gdi_malloc(3 * n * sizeof(double));
+  for (size_t i = 0; late && i < 3 * n; i++) late[i] = foot[GD_RIGHT][i >= 9 ? i - 9 : i % 3];
+  gdGaitInput sf = shank_only, fo = in;
+  sf.gyro[GD_RIGHT][GD_THIGH] = NULL, sf.naxes[GD_RIGHT][GD_THIGH] = 0;
+  sf.gyro[GD_RIGHT][GD_FOOT] = late, sf.naxes[GD_RIGHT][GD_FOOT] = 3;
+  fo.gyro[GD_RIGHT][GD_FOOT] = late;
+  fo.gyro[GD_RIGHT][GD_THIGH] = fo.gyro[GD_RIGHT][GD_SHANK] = NULL;
+  fo.naxes[GD_RIGHT][GD_THIGH] = fo.naxes[GD_RIGHT][GD_SHANK] = 0;
+  gdGaitInput so = sf; /* the shank alone, for its valleys */
+  so.gyro[GD_RIGHT][GD_FOOT] = NULL, so.naxes[GD_RIGHT][GD_FOOT] = 0;
+  gdGaitResult rsf, rfo, rso, rv;
+  gdGaitSettings nv = gd_gait_default_settings;
+  nv.to_foot = 0;
+  GD_CHECK_EQ_INT(gd_gait_analyze(&rsf, &sf, NULL), GD_OK);
+  GD_CHECK_EQ_INT(gd_gait_analyze(&rfo, &fo, NULL), GD_OK);
+  GD_CHECK_EQ_INT(gd_gait_analyze(&rso, &so, NULL), GD_OK);
+  GD_CHECK_EQ_INT(gd_gait_analyze(&rv, &sf, &nv), GD_OK);
+  GD_CHECK_EQ_INT(rsf.event_segment[GD_RIGHT], GD_SHANK);
+  int nto = 0, from_foot = 0, hs_same = 1, valleys = 1;
+  for (size_t i = 0, j = 0; i < rsf.nev; i++) {
+    const gdEvent* e = &rsf.ev[i];
+    if (e->side != GD_RIGHT || e->type == GD_EVENT_MS) continue;
+    while (j < rso.nev && (rso.ev[j].side != GD_RIGHT || rso.ev[j].type != e->type)) j++;
+    if (e->type == GD_EVENT_HS) hs_same &= j < rso.nev && rso.ev[j].time == e->time;
+    if (e->type == GD_EVENT_TO) {
+      nto++;
+      for (size_t k = 0; k < rfo.nev; k++)
+        from_foot += rfo.ev[k].side == GD_RIGHT && rfo.ev[k].type == GD_EVENT_TO && rfo.ev[k].time == e->time;
+    }
+    j++;
+  }
+  for (size_t i = 0; i < rv.nev && i < rso.nev; i++) valleys &= rv.ev[i].time == rso.ev[i].time;
+  int moved = 0; /* right toe-offs 3 samples after the shank's valleys */
+  for (size_t i = 0, j = 0; i < rsf.nev; i++) {
+    if (rsf.ev[i].side != GD_RIGHT || rsf.ev[i].type != GD_EVENT_TO) continue;
+    while (j < rso.nev && (rso.ev[j].side != GD_RIGHT || rso.ev[j].type != GD_EVENT_TO)) j++;
+    moved += j < rso.nev && fabs(rsf.ev[i].time - rso.ev[j].time - 3.0 / tr.rate_hz) < 1e-6;
+    j++;
+  }
+  printf("shank + foot, no thigh: %d of %d right toe-offs the foot's, %d at the shank's valleys + 3 samples\n",
+         from_foot, nto, moved);
+  GD_CHECK(moved >= nto - 1);
+  GD_CHECK_MSG(hs_same && nto >= 10 && from_foot >= nto - 1, "HS same %d, %d of %d toe-offs the foot's", hs_same,
+               from_foot, nto);
+  GD_CHECK(valleys && rv.nev == rso.nev);
+  gd_gait_free(&rsf), gd_gait_free(&rfo), gd_gait_free(&rso), gd_gait_free(&rv);
+  gdi_free(late);
+  gdEvent e1 = {.time = 1.0, .index = 100, .type = GD_EVENT_TO, .side = GD_RIGHT};
+  GD_CHECK_EQ_INT(gd_events_refine_to_foot(&e1, 1, GD_RIGHT, NULL, n, 0.0, tr.rate_hz, NULL, NULL), GD_ERR_ARG);
+  GD_CHECK_EQ_INT(gd_events_refine_to_foot(&e1, 1, GD_RIGHT, foot[GD_RIGHT], n, 0.0, 0.0, NULL, NULL), GD_ERR_ARG);
+
   gdGaitSettings gs = gd_gait_default_settings;
   gs.events_from = 7; /* not a segment */
   GD_CHECK_EQ_INT(gd_gait_analyze(&r, &in, &gs), GD_ERR_ARG);

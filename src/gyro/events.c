@@ -569,6 +569,34 @@ gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, const doubl
   return st;
 }
 
+gdStatus gd_events_refine_to_foot(gdEvent* ev, size_t nev, int side, const double* w_foot, size_t n,
+                                  double t0, double rate_hz, const gdEventSettings* s, size_t* n_refined) {
+  if (n_refined) *n_refined = 0;
+  if ((!ev && nev) || !w_foot || !(rate_hz > 0)) return GD_ERR_ARG;
+  if (!s) s = &gd_events_foot_settings;
+  size_t cap = gd_events_capacity(n, rate_hz, s), nf = 0;
+  gdEvent* fe = gdi_malloc((cap + 1) * sizeof *fe);
+  if (!fe) return GD_ERR_NOMEM;
+  gdStatus st = gd_events_detect(fe, cap, &nf, w_foot, n, t0, rate_hz, side, s);
+  if (st == GD_ERR_NODATA) st = GD_OK, nf = 0; /* a foot that does not swing: nothing to move */
+  for (size_t e = 0; e < nev && st == GD_OK; e++) {
+    if (ev[e].side != side || ev[e].type != GD_EVENT_TO) continue;
+    double best = GD_TO_FOOT_WINDOW_S, t = NAN, tb, ta;
+    long idx = 0;
+    for (size_t j = 0; j < nf; j++)
+      if (fe[j].type == GD_EVENT_TO && fabs(fe[j].time - ev[e].time) <= best)
+        best = fabs(fe[j].time - ev[e].time), t = fe[j].time, idx = fe[j].index;
+    if (isnan(t)) continue;
+    leg_neighbours(ev, nev, e, side, &tb, &ta);
+    if (!(t > tb && t < ta)) continue;
+    ev[e].time = t, ev[e].index = idx;
+    if (n_refined) (*n_refined)++;
+  }
+  gdi_free(fe);
+  if (st == GD_OK) gd_events_sort(ev, nev);
+  return st;
+}
+
 /* ======================================================================== */
 /* strides */
 

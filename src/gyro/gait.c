@@ -18,6 +18,7 @@ const gdGaitSettings gd_gait_default_settings = {
     .hinge = 1,
     .hinge_max_samples = 6000,
     .to_knee = 1,
+    .to_foot = 1,
     .events_from = GD_SHANK,
 };
 
@@ -360,19 +361,27 @@ static gdStatus turns_and_temporal(gdGaitResult* r, const gaitRun* q, const gdTe
   return gd_temporal_compute(r->tp, r->st, r->nst, r->ev, r->nev);
 }
 
-/* with a thigh, toe-offs at the knee's flexion-rate peak (gd_events_refine_to_knee,
- * docs/gyro.md §4.2) on every leg whose events come from its shank: each leg's
- * run ev_legs[leg0, leg1) (its thigh signed), then r's sorted events again and
- * each stride's toe-off (the leg's first toe-off after the stride's heel strike,
- * as gd_events_strides took it: the move stays between the valley's 0.1 s
- * before and the next mid-swing) */
-static gdStatus knee_toe_offs(gdGaitResult* r, gdEvent* ev_legs, const size_t leg0[2], const size_t leg1[2],
-                              const gdEventSettings* es) {
+/* on every leg whose events come from its shank, the toe-offs at the knee's
+ * flexion-rate peak with a thigh (gd_events_refine_to_knee, s->to_knee), else
+ * at the foot's toe-off with a foot (gd_events_refine_to_foot, s->to_foot;
+ * docs/gyro.md §4.2): each leg's run ev_legs[leg0, leg1) (its thigh signed),
+ * then r's sorted events again and each stride's toe-off (the leg's first
+ * toe-off after the stride's heel strike, as gd_events_strides took it: both
+ * moves keep the leg's events in order) */
+static gdStatus refined_toe_offs(gdGaitResult* r, gdEvent* ev_legs, const size_t leg0[2], const size_t leg1[2],
+                                 const gdGaitSettings* s, const gdEventSettings* es, const gdEventSettings* es_foot) {
   int moved = 0;
   for (int side = 0; side < 2; side++) {
-    if (r->event_segment[side] != GD_SHANK || !r->w[side][GD_THIGH] || !r->w[side][GD_SHANK]) continue;
-    GD_TRY(gd_events_refine_to_knee(ev_legs + leg0[side], leg1[side] - leg0[side], side, r->w[side][GD_SHANK],
-                                    r->w[side][GD_THIGH], r->n, r->t0, r->rate_hz, es, NULL));
+    if (r->event_segment[side] != GD_SHANK || !r->w[side][GD_SHANK]) continue;
+    gdEvent* ev = ev_legs + leg0[side];
+    size_t ne = leg1[side] - leg0[side];
+    if (r->w[side][GD_THIGH] && s->to_knee)
+      GD_TRY(gd_events_refine_to_knee(ev, ne, side, r->w[side][GD_SHANK], r->w[side][GD_THIGH], r->n, r->t0,
+                                      r->rate_hz, es, NULL));
+    else if (!r->w[side][GD_THIGH] && r->w[side][GD_FOOT] && s->to_foot)
+      GD_TRY(gd_events_refine_to_foot(ev, ne, side, r->w[side][GD_FOOT], r->n, r->t0, r->rate_hz, es_foot, NULL));
+    else
+      continue;
     moved = 1;
   }
   if (!moved) return GD_OK;
@@ -584,8 +593,8 @@ gdStatus gdi_gait_analyze_src(gdGaitResult* r, const gdGaitInput* in, const gdiG
     if (r->sensor[side][GD_THIGH].present && r->w[side][GD_THIGH] && !in->axis_given)
       st = sign_thigh_by_stance(&r->sensor[side][GD_THIGH], r->w[side][GD_THIGH], n, rate, ev_legs + leg0[side],
                                 leg1[side] - leg0[side], ts->max_stride_time);
-  /* 5. with a thigh, the toe-offs at the knee's flexion-rate peak */
-  if (st == GD_OK && s->to_knee) st = knee_toe_offs(r, ev_legs, leg0, leg1, es_shank);
+  /* 5. the toe-offs at the knee's flexion-rate peak (with a thigh) or at the foot's (with a foot) */
+  if (st == GD_OK) st = refined_toe_offs(r, ev_legs, leg0, leg1, s, es_shank, es_foot);
   if (st == GD_OK) st = turns_and_temporal(r, &q, ts);
   if (st != GD_OK) goto fail;
 

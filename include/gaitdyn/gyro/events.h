@@ -185,6 +185,22 @@ GD_API gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, cons
                                          const double* w_thigh, size_t n, double t0, double rate_hz,
                                          const gdEventSettings* s, size_t* n_refined);
 
+/* Toe-offs timed by a foot sensor, for a leg whose events come from its shank and that has a foot
+ * gyroscope but no thigh (docs/gyro.md §4.2). The foot's events are detected on w_foot (its
+ * bias-free sagittal rate, rad/s, n samples at rate_hz from t0) with s (NULL:
+ * gd_events_foot_settings: the foot's pre-swing valley, within 10 ms of motion capture on real
+ * foot IMUs, docs/gyro.md §3.2), and each toe-off of `side` in ev[0..nev) moves to the foot's
+ * toe-off nearest to it within GD_TO_FOOT_WINDOW_S, when that lies strictly between the leg's
+ * events before and after it (a leg's events keep their order); the others are left. The events
+ * are re-sorted (gd_events_sort); assemble strides afterwards. *n_refined (nullable): toe-offs
+ * moved. Errors: GD_ERR_ARG (NULL, rate not positive), GD_ERR_NOMEM; a foot without a swing
+ * moves nothing. Measured on 19 real walks against the 30 % toe-pressure release: see
+ * docs/gyro.md §4.2 (the shank's pre-swing valley −18.9 / 35.0 ms there). */
+#define GD_TO_FOOT_WINDOW_S 0.15 /* s: the shank's valley comes 26 ms (SD 38 ms) before the foot's toe-off */
+
+GD_API gdStatus gd_events_refine_to_foot(gdEvent* ev, size_t nev, int side, const double* w_foot, size_t n,
+                                         double t0, double rate_hz, const gdEventSettings* s, size_t* n_refined);
+
 /* Sort events by time (stable; for merging the legs). */
 GD_API void gd_events_sort(gdEvent* ev, size_t n);
 
