@@ -498,6 +498,23 @@ static void test_real(void) {
   }
   if (d) closedir(d);
   GD_CHECK_MSG(nfiles >= 19, "%d Marpino files", nfiles);
+  /* without the thighs (shank and foot with accelerometers): the foot's stride length
+   * (gd_zupt_gait) needs the rates, so the file is left to the reader and the recording keeps them */
+  gdSensorMap nt = m;
+  nt.nsensors = 0;
+  for (size_t k = 0; k < m.nsensors; k++)
+    if (!strstr(m.sensor[k].sensor, "thigh")) nt.sensor[nt.nsensors++] = m.sensor[k];
+  snprintf(p, sizeof p, "%s/20180518_4.csv", dir);
+  gdGaitResult rn;
+  gdGaitRecording an;
+  int done = 1;
+  GD_CHECK_EQ_INT(gdi_gait_read_analyze_mode(&rn, &an, p, &nt, NULL, NULL, GDI_GAIT_ANALYZE_STREAM, &done, err,
+                                             sizeof err), GD_ERR_UNSUPPORTED);
+  GD_CHECK_MSG(!done && strstr(err, "no thigh"), "%s", err);
+  GD_CHECK_EQ_INT(gd_gait_read_analyze_csv(&rn, &an, p, &nt, NULL, NULL, &done, err, sizeof err), GD_OK);
+  GD_CHECK(done && nt.nsensors == 4 && an.acc[0][GD_FOOT] && an.acc[1][GD_FOOT] && an.in.gyro[1][GD_FOOT]);
+  gd_gait_free(&rn);
+  gd_gait_recording_free(&an);
   /* thighs, shanks and feet with accelerometers, a foot 50 Hz in 100 Hz rows (repeats filled): all streamed */
   GD_CHECK_MSG(streams_taken - taken0 == nfiles, "the file source took %d of %d Marpino files", streams_taken - taken0,
                nfiles);

@@ -22,8 +22,8 @@
  *
  * Anything this reading does not do as the reader does — time stamps to
  * resample, a check of the recording failing (an error), a sensor without
- * still windows (its periodic bias needs the rates in memory), a foot-only leg
- * with an accelerometer (gd_zupt_gait needs its rates) — gives
+ * still windows (its periodic bias needs the rates in memory), a leg with a
+ * foot accelerometer and no thigh (gd_zupt_gait needs its rates) — gives
  * GD_ERR_UNSUPPORTED with a reason, and gdi_gait_read_analyze_mode reads the
  * file into memory (gd_gait_read_csv + gd_gait_analyze), which gives its
  * answer, errors included. */
@@ -548,12 +548,13 @@ static gdStatus stream_open(stream* S) {
         int any = S->have[s][g][3 * a] || S->have[s][g][3 * a + 1] || S->have[s][g][3 * a + 2];
         if (any && !(S->cooked[a][s][g] = gdi_calloc(3 * CHUNK, sizeof(double)))) return GD_ERR_NOMEM;
       }
-  /* a foot-only leg with a 3-axis gyroscope and accelerometer: its stride
-   * length (gd_zupt_gait) needs the recording's arrays */
+  /* a leg with a 3-axis foot gyroscope and accelerometer and no thigh and
+   * shank pair: its stride length (gd_zupt_gait) needs the recording's arrays */
   for (int s = 0; s < 2; s++) {
     const int* f = S->have[s][GD_FOOT];
-    if (!S->cooked[0][s][GD_SHANK] && f[0] && f[1] && f[2] && f[3] && f[4] && f[5])
-      return unsupported(S, "a foot-only leg with an accelerometer (gd_zupt_gait needs the rates)");
+    int pair = S->cooked[0][s][GD_SHANK] && S->cooked[0][s][GD_THIGH];
+    if (!pair && f[0] && f[1] && f[2] && f[3] && f[4] && f[5])
+      return unsupported(S, "a foot leg with an accelerometer and no thigh (gd_zupt_gait needs the rates)");
   }
   for (int s = 0; s < 2; s++) {
     int ev = S->cooked[0][s][GD_SHANK] || S->cooked[0][s][GD_FOOT];
