@@ -174,6 +174,20 @@ gdStatus gd_gait_read_analyze_csv(gdGaitResult* r, gdGaitRecording* rec, const c
                                   const gdSensorMap* map, const gdGaitReadOptions* opt,
                                   const gdGaitSettings* s, int* analysed, char* err,
                                   size_t err_sz);
+/* gyro/spatial.h, zupt.h */
+typedef struct gdSpatialSettings { ...; } gdSpatialSettings;
+extern const gdSpatialSettings gd_spatial_human_settings;
+typedef struct gdSpatial { int side; double stride_time; double stride_length; double velocity;
+  ...; } gdSpatial;
+typedef struct gdSpatialInput { const double* thigh_rate[2]; const double* shank_rate[2];
+  double thigh_length[2]; double shank_length[2]; size_t n; double t0; double rate_hz;
+  } gdSpatialInput;
+gdStatus gd_spatial_compute(gdSpatial* res, const gdStride* st, size_t nst,
+                            const gdSpatialInput* in, const gdSpatialSettings* s);
+void gd_spatial_init(gdSpatial* res, const gdStride* st, size_t nst);
+typedef struct gdZuptSettings { ...; } gdZuptSettings;
+gdStatus gd_zupt_gait(gdSpatial* res, size_t* count, const gdGaitResult* r,
+                      const gdGaitRecording* rec, const gdZuptSettings* s);
 
 /* core/control.h, io/controller_json.h, core/filter.h */
 typedef double... gdReal;
@@ -285,6 +299,8 @@ SOURCE = r"""
 #include "gaitdyn/gyro/gait.h"
 #include "gaitdyn/gyro/gait_read.h"
 #include "gaitdyn/gyro/gait_map.h"
+#include "gaitdyn/gyro/spatial.h"
+#include "gaitdyn/gyro/zupt.h"
 #include "gaitdyn/app/analyze.h"
 #include "gaitdyn/core/control.h"
 #include "gaitdyn/core/filter.h"

@@ -17,7 +17,7 @@ STRIDE_DTYPE = np.dtype([
     ("next_hs_time_s", "f8"), ("stride_time_s", "f8"), ("stance_s", "f8"), ("swing_s", "f8"),
     ("stance_pct", "f8"), ("swing_pct", "f8"), ("cadence_steps_min", "f8"),
     ("step_time_s", "f8"), ("double_support_s", "f8"), ("double_support_pct", "f8"),
-    ("bout", "i4"), ("flags", "u4")])
+    ("bout", "i4"), ("flags", "u4"), ("stride_length_m", "f8"), ("velocity_m_s", "f8")])
 
 
 def _from_arrays(sensors, rate, t0, keep):
@@ -59,7 +59,8 @@ def _read_map(map_path):
 
 
 def _analyze_file(recording, rate, map_path, hs_impact, threads, gs):
-    """Read and analyse a recording file (gs: its gdGaitSettings*): the gdGaitResult."""
+    """Read and analyse a recording file (gs: its gdGaitSettings*): the gdGaitResult and
+    the gdGaitRecording (without its arrays when a long CSV was read and analysed in one)."""
     opt = defaults("gdGaitReadOptions", "gd_gait_read_default_options")
     if rate:
         opt.rate_hz = float(rate)
@@ -80,7 +81,7 @@ def _analyze_file(recording, rate, map_path, hs_impact, threads, gs):
         st = lib.gd_gait_read_analyze_csv(res, rec, path_bytes(paths[0]), m, opt, gs, analysed,
                                           err, len(err))
         check(st, err if not analysed[0] else None, None if not analysed[0] else "gyroscope analysis")
-        return res
+        return res, rec
     if m == ffi.NULL:
         if len(paths) > 1:
             raise ArgumentError("recording: several files are for an Xsens map (map=...)")
@@ -97,11 +98,50 @@ def _analyze_file(recording, rate, map_path, hs_impact, threads, gs):
     else:
         st = lib.gd_gait_analyze(res, inp, gs)
     check(st, None, "gyroscope analysis")
-    return res
+    return res, rec
+
+
+def _segment_lengths(height, thigh_length, shank_length):
+    """(thigh, shank) lengths in m from height= or thigh_length= + shank_length= (as
+    --height, --thigh-length, --shank-length), or None."""
+    def positive(v, name):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v < float("inf"):
+            raise ArgumentError(f"{name}: expected a length in m > 0, got {v!r}")
+        return float(v)
+    if height is not None and (thigh_length is not None or shank_length is not None):
+        raise ArgumentError("give either height or thigh_length and shank_length, not both")
+    if (thigh_length is None) != (shank_length is None):
+        raise ArgumentError("thigh_length and shank_length go together")
+    if height is not None:
+        h = positive(height, "height")
+        return 0.245 * h, 0.246 * h  # Winter 2009, as gaitdyn gyro --height
+    if thigh_length is not None:
+        return positive(thigh_length, "thigh_length"), positive(shank_length, "shank_length")
+    return None
+
+
+def _stride_lengths(res, rec, lengths):
+    """Stride length and velocity per stride, as `gaitdyn gyro`: from the thigh and
+    shank rates with the segment lengths (gd_spatial_compute, human settings) on the
+    legs with a thigh, by the foot IMU's zero-velocity updates (gd_zupt_gait) on legs
+    with a foot accelerometer and no thigh (rec: the recording's arrays); NaN elsewhere."""
+    sp = ffi.new("gdSpatial[]", res.nst + 1)
+    lib.gd_spatial_init(sp, res.st, res.nst)
+    if lengths is not None and any(res.w[s][0] != ffi.NULL for s in range(2)):
+        si = ffi.new("gdSpatialInput*")
+        for s in range(2):
+            si.thigh_rate[s], si.shank_rate[s] = res.w[s][0], res.w[s][1]
+            si.thigh_length[s], si.shank_length[s] = lengths
+        si.n, si.t0, si.rate_hz = res.n, res.t0, res.rate_hz
+        check(lib.gd_spatial_compute(sp, res.st, res.nst, si, ffi.addressof(lib.gd_spatial_human_settings)),
+              None, "stride length")
+    if rec is not None:
+        check(lib.gd_zupt_gait(sp, ffi.NULL, res, rec, ffi.NULL), None, "foot stride length")
+    return [(sp[i].stride_length, sp[i].velocity) for i in range(res.nst)]
 
 
 def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False, threads=None,
-         events_from="shank"):
+         events_from="shank", height=None, thigh_length=None, shank_length=None):
     """Gyroscope gait analysis (gd_gait_analyze): events, strides and
     temporal parameters, as `gaitdyn gyro`.
 
@@ -118,13 +158,20 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
     one (a day's recording in little memory, gd_gait_read_analyze_csv).
     events_from: a leg with both a shank and a foot sensor takes its events
     from the "shank" (default) or the "foot" (foot rules), as --events-from.
+    height (m), or thigh_length and shank_length (m): the segment lengths of the
+    stride length from thigh and shank (as --height, --thigh-length,
+    --shank-length); a leg with a 3-axis foot IMU and no thigh gets its stride
+    length from the foot (zero-velocity updates) without them.
 
     Returns a dict: events (time_s, index, type HS/TO/MS, side) and strides
     (side, event times s, stride/stance/swing s and %, cadence steps/min,
-    step time and double support s/%, bout, flags) as numpy structured
+    step time and double support s/%, bout, flags, stride length m and
+    velocity m/s, NaN where not computed) as numpy structured
     arrays, or pandas DataFrames when pandas is importable (as_pandas None)
     or as_pandas=True; n_bouts, n_turns, still_s (s) and rate_hz (Hz)."""
     keep = []
+    lengths = _segment_lengths(height, thigh_length, shank_length)
+    rec = None
     gs = defaults("gdGaitSettings", "gd_gait_default_settings")
     gs.events_from = events_from_arg(events_from)
     if isinstance(recording, dict):
@@ -134,8 +181,9 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
         res = ffi.gc(ffi.new("gdGaitResult*"), lib.gd_gait_free)
         check(lib.gd_gait_analyze(res, inp, gs), None, "gyroscope analysis")
     else:
-        res = _analyze_file(recording, rate, map, hs_impact, threads, gs)
-    out = {"events": _events(res), "strides": _strides(res), "n_bouts": res.nbout,
+        res, rec = _analyze_file(recording, rate, map, hs_impact, threads, gs)
+    out = {"events": _events(res), "strides": _strides(res, _stride_lengths(res, rec, lengths)),
+           "n_bouts": res.nbout,
            "n_turns": res.n_turn, "still_s": res.still_s, "rate_hz": res.rate_hz}
     if as_pandas or as_pandas is None:
         try:
@@ -160,11 +208,11 @@ def _events(res):
     return ev
 
 
-def _strides(res):
+def _strides(res, lengths):
     st = np.zeros(res.nst, dtype=STRIDE_DTYPE)
     for i in range(res.nst):
         s, t = res.st[i], res.tp[i]
         st[i] = (_side(s.side), s.hs_time, s.to_time, s.ms_time, s.next_hs_time, t.stride_time,
                  t.stance, t.swing, t.stance_pct, t.swing_pct, t.cadence, t.step_time,
-                 t.double_support, t.double_support_pct, s.bout, s.flags)
+                 t.double_support, t.double_support_pct, s.bout, s.flags) + lengths[i]
     return st

@@ -249,17 +249,26 @@ def test_gyro_map_equals_cli(cli, tmp_path):
         assert (tmp_path / "py" / f).read_bytes() == (tmp_path / "cli" / f).read_bytes(), f
 
 
+MARPINO_MAP = SRC / "examples/maps/marpino.json"
+
+
+def _marpino_map_without(tmp_path, segment):
+    """examples/maps/marpino.json without both legs' `segment` sensors, as a file."""
+    with open(MARPINO_MAP) as f:
+        mj = json.load(f)
+    for s in ("left_" + segment, "right_" + segment):
+        del mj["sensors"][s]
+    m = tmp_path / f"no_{segment}.json"
+    m.write_text(json.dumps(mj))
+    return m
+
+
 def test_gyro_threads_and_hs_impact(data, cli, tmp_path):
     """A Marpino walk through examples/maps/marpino.json without its foot IMUs
     (each leg's events from its shank): 1 thread and the default give the
     same events; hs_impact=True equals `--hs-impact` and moves heel strikes."""
     rec = need(data / "marpino-walking-young/20180518_1.csv")
-    with open(SRC / "examples/maps/marpino.json") as f:
-        mj = json.load(f)
-    for s in ("left_foot", "right_foot"):
-        del mj["sensors"][s]
-    m = tmp_path / "shank.json"
-    m.write_text(json.dumps(mj))
+    m = _marpino_map_without(tmp_path, "foot")
     a = gaitdyn.gyro(rec, map=m, threads=1, as_pandas=False)
     b = gaitdyn.gyro(rec, map=m, as_pandas=False)
     for k in ("events", "strides"):  # bit for bit (NaN fields too)
@@ -276,13 +285,7 @@ def test_gyro_events_from(data, cli, tmp_path):
     the shanks (those of the map without its feet); events_from="foot" takes
     the feet's, as `--events-from foot`, in gyro() and analyze()."""
     rec = need(data / "marpino-walking-young/20180518_1.csv")
-    full = SRC / "examples/maps/marpino.json"
-    with open(full) as f:
-        mj = json.load(f)
-    for s in ("left_foot", "right_foot"):
-        del mj["sensors"][s]
-    m = tmp_path / "shank.json"
-    m.write_text(json.dumps(mj))
+    full, m = MARPINO_MAP, _marpino_map_without(tmp_path, "foot")
     a = gaitdyn.gyro(rec, map=full, as_pandas=False)
     assert a["events"].tobytes() == gaitdyn.gyro(rec, map=m, as_pandas=False)["events"].tobytes()
     cli("gyro", "--map", full, rec, "--events-from", "foot", "-o", tmp_path / "s.csv",
@@ -297,6 +300,31 @@ def test_gyro_events_from(data, cli, tmp_path):
     for bad in ("knee", 2, None):
         with pytest.raises(gaitdyn.ArgumentError, match="events_from"):
             gaitdyn.gyro(rec, map=full, events_from=bad)
+
+
+def test_gyro_stride_length(data, cli, tmp_path):
+    """Stride length and velocity as `gaitdyn gyro` writes them (4 decimals): from
+    thigh and shank with height=, and from the foot IMUs (zero-velocity updates)
+    through a map without the thighs, with no lengths given."""
+    rec = need(data / "marpino-walking-young/20180518_1.csv")
+    full, nothigh = MARPINO_MAP, _marpino_map_without(tmp_path, "thigh")
+    for m, extra, kw in ((full, ["--height", "1.7"], {"height": 1.7}), (nothigh, [], {}),
+                         (full, ["--thigh-length", "0.42", "--shank-length", "0.43"],
+                          {"thigh_length": 0.42, "shank_length": 0.43})):
+        cli("gyro", "-q", "--map", m, rec, *extra, "-o", tmp_path / "s.csv")
+        ref = np.genfromtxt(tmp_path / "s.csv", delimiter=",", names=True, dtype=None, encoding="utf-8")
+        st = gaitdyn.gyro(rec, map=m, as_pandas=False, **kw)["strides"]
+        assert len(st) == len(ref) > 5
+        for k in ("stride_length_m", "velocity_m_s"):
+            assert np.isfinite(st[k]).sum() == np.isfinite(ref[k]).sum() >= 5, k
+            assert np.allclose(st[k], ref[k], atol=6e-5, equal_nan=True), k
+    # no lengths: the thigh and shank give none
+    st = gaitdyn.gyro(rec, map=full, as_pandas=False)["strides"]
+    assert np.isnan(st["stride_length_m"]).all()
+    for bad in ({"height": 0}, {"height": -1.7}, {"height": "1.7"}, {"thigh_length": 0.4},
+                {"height": 1.7, "shank_length": 0.4}):
+        with pytest.raises(gaitdyn.ArgumentError, match="height|length"):
+            gaitdyn.gyro(rec, map=full, **bad)
 
 
 def test_gyro_xsens_map(tmp_path):
