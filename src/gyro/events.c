@@ -579,17 +579,25 @@ gdStatus gd_events_refine_to_foot(gdEvent* ev, size_t nev, int side, const doubl
   if (!fe) return GD_ERR_NOMEM;
   gdStatus st = gd_events_detect(fe, cap, &nf, w_foot, n, t0, rate_hz, side, s);
   if (st == GD_ERR_NODATA) st = GD_OK, nf = 0; /* a foot that does not swing: nothing to move */
-  for (size_t e = 0; e < nev && st == GD_OK; e++) {
+  size_t nt = 0; /* the foot's toe-offs, in time order */
+  for (size_t j = 0; j < nf; j++)
+    if (fe[j].type == GD_EVENT_TO) fe[nt++] = fe[j];
+  gd_events_sort(fe, nt);
+  for (size_t e = 0; e < nev && st == GD_OK && nt > 0; e++) {
     if (ev[e].side != side || ev[e].type != GD_EVENT_TO) continue;
-    double best = GD_TO_FOOT_WINDOW_S, t = NAN, tb, ta;
-    long idx = 0;
-    for (size_t j = 0; j < nf; j++)
-      if (fe[j].type == GD_EVENT_TO && fabs(fe[j].time - ev[e].time) <= best)
-        best = fabs(fe[j].time - ev[e].time), t = fe[j].time, idx = fe[j].index;
-    if (isnan(t)) continue;
+    size_t lo = 0, hi = nt; /* the first foot toe-off at or after this one (a day: 10^5 of them) */
+    while (lo < hi) {
+      size_t mid = lo + (hi - lo) / 2;
+      if (fe[mid].time < ev[e].time) lo = mid + 1;
+      else hi = mid;
+    }
+    /* the nearer of it and the one before (a tie: the later) */
+    size_t j = lo == nt || (lo > 0 && ev[e].time - fe[lo - 1].time < fe[lo].time - ev[e].time) ? lo - 1 : lo;
+    double t = fe[j].time, tb, ta;
+    if (!(fabs(t - ev[e].time) <= GD_TO_FOOT_WINDOW_S)) continue;
     leg_neighbours(ev, nev, e, side, &tb, &ta);
     if (!(t > tb && t < ta)) continue;
-    ev[e].time = t, ev[e].index = idx;
+    ev[e].time = t, ev[e].index = fe[j].index;
     if (n_refined) (*n_refined)++;
   }
   gdi_free(fe);
