@@ -29,8 +29,10 @@
  * Events: gd_gait_analyze on the sensors' raw axes (axis and sign found
  * blind) with thigh + shank, with the shank alone, with the shank alone and
  * its heel strikes refined by the shank accelerometer's impact
- * (gd_events_refine_hs_impact), and, for comparison, from the foot IMUs
- * with the foot rules. Printed per variant: HS and TO mean |error|, bias,
+ * (gd_events_refine_hs_impact), for comparison from the foot IMUs with the
+ * foot rules, with shank + foot (toe-offs from the foot) and with every
+ * sensor (the shipped map: toe-offs the mean of the knee's and the foot's).
+ * Printed per variant: HS and TO mean |error|, bias,
  * SD, missed, extra, stride-time error; and per foot how far the shank
  * gyroscope's heel strikes sit from the heel pressure and from the shank
  * accelerometer's impact (the spread of those offsets across the feet); and
@@ -53,18 +55,23 @@
 #include "to_markers.h"
 
 
-#define NVAR 5 /* thigh + shank, shank only, shank refined by its accelerometer, the foot IMUs, shank + foot */
+#define NVAR 6 /* thigh + shank, shank only, shank refined by its accelerometer, the foot IMUs, shank + foot,
+                 every sensor */
 /* the impact window around the gyroscope's heel strike (events.h) */
 #define IMPACT_BEFORE GD_HS_IMPACT_BEFORE_S
 #define IMPACT_AFTER GD_HS_IMPACT_AFTER_S
 
 /* SD across values x[0..n) */
-/* the same events (time, type, side), in the same order */
-static int same_events(const gdGaitResult* a, const gdGaitResult* b) {
-  int ok = a->nev == b->nev;
-  for (size_t i = 0; ok && i < a->nev; i++)
-    ok = a->ev[i].time == b->ev[i].time && a->ev[i].type == b->ev[i].type && a->ev[i].side == b->ev[i].side;
-  return ok;
+/* the same heel strikes and mid-swings (time, type, side), in the same order */
+static int same_hs_ms(const gdGaitResult* a, const gdGaitResult* b) {
+  size_t i = 0, j = 0;
+  for (;;) {
+    while (i < a->nev && a->ev[i].type == GD_EVENT_TO) i++;
+    while (j < b->nev && b->ev[j].type == GD_EVENT_TO) j++;
+    if (i == a->nev || j == b->nev) return i == a->nev && j == b->nev;
+    if (a->ev[i].time != b->ev[j].time || a->ev[i].type != b->ev[j].type || a->ev[i].side != b->ev[j].side) return 0;
+    i++, j++;
+  }
 }
 
 static double sd_of(const double* x, int n) {
@@ -205,7 +212,7 @@ int main(void) {
       gdGaitInput in = rec.in;
       for (int s = 0; s < 2; s++) {
         if (v < 3) in.gyro[s][GD_FOOT] = NULL, in.naxes[s][GD_FOOT] = 0;
-        if (v >= 1) in.gyro[s][GD_THIGH] = NULL, in.naxes[s][GD_THIGH] = 0;
+        if (v >= 1 && v != 5) in.gyro[s][GD_THIGH] = NULL, in.naxes[s][GD_THIGH] = 0;
         if (v == 3) in.gyro[s][GD_SHANK] = NULL, in.naxes[s][GD_SHANK] = 0;
       }
       gdGaitResult r;
@@ -218,7 +225,7 @@ int main(void) {
         gdGaitResult rf;
         gdGaitSettings gf = gd_gait_default_settings;
         GD_CHECK_EQ_INT(gd_gait_analyze(&rf, &rec.in, NULL), GD_OK);
-        full_same += same_events(&rf, &r);
+        full_same += same_hs_ms(&rf, &r);
         gd_gait_free(&rf);
         gf.events_from = GD_FOOT; /* on request from the feet: the foot IMUs' row below */
         GD_CHECK_EQ_INT(gd_gait_analyze(&rf, &rec.in, &gf), GD_OK);
@@ -325,7 +332,9 @@ int main(void) {
   static const char* const vname[NVAR] = {"thigh + shank", "shank only",
                                           "shank only, heel strikes refined by the shank accelerometer's impact",
                                           "foot IMUs, foot rules (the pressure's own sensor; not a shank result)",
-                                          "shank + foot, no thigh (events from the shank, toe-offs from the foot)"};
+                                          "shank + foot, no thigh (events from the shank, toe-offs from the foot)",
+                                          "thigh + shank + foot, every sensor as read (the shipped map: events from the "
+                                          "shank, toe-offs the mean of the knee's and the foot's)"};
   for (int v = 0; v < NVAR; v++) {
     printf("%s:\n", vname[v]);
     print_stats("  ", "HS", &hs[v]);
@@ -344,8 +353,8 @@ int main(void) {
            "final swing's end in the pressure %+.0f ms (%+.0f to %+.0f)\n", tm.n, 1e3 * tm.bias, 1e3 * term_hs[v].emin,
            1e3 * term_hs[v].emax);
   }
-  printf("every sensor as read (feet too): events identical to thigh + shank on %d of %zu walks; with events_from = "
-         "GD_FOOT from the feet on %d\n", full_same, MARPINO_NTRIAL, full_foot);
+  printf("every sensor as read (feet too): heel strikes and mid-swings identical to thigh + shank on %d of %zu walks; "
+         "with events_from = GD_FOOT from the feet on %d\n", full_same, MARPINO_NTRIAL, full_foot);
   GD_CHECK_EQ_INT(full_same, (int)MARPINO_NTRIAL);
   GD_CHECK_EQ_INT(full_foot, (int)MARPINO_NTRIAL);
   /* the heel strike's per-foot offset is no artefact of where the rise is timed */
@@ -456,6 +465,14 @@ int main(void) {
   for (int q = 0; q < NTHR; q++)
     if (to_thr[q] >= 0.10) GD_CHECK(to[4][q].missed == 0 && to[4][q].extra == 0);
   GD_CHECK(fabs(bias(&to[4][3])) < 0.010 && sd(&to[4][3]) < sd(&to[1][3]) - 0.007);
+  /* every sensor: the thigh + shank heel strikes exactly, the toe-offs the mean of the knee's marker and
+   * the foot's toe-off (today +6.5 / 20.0 ms against the 30 % release, the knee's alone +5.4 / 22.5 ms),
+   * none missed or extra from 10 to 30 % */
+  GD_CHECK(hs[5].n == hs[0].n && hs[5].sum == hs[0].sum && hs[5].missed == 0 && hs[5].extra == 0);
+  for (int q = 0; q < NTHR; q++)
+    if (to_thr[q] >= 0.10) GD_CHECK(to[5][q].missed == 0 && to[5][q].extra == 0);
+  GD_CHECK_MSG(fabs(bias(&to[5][3])) < 0.010 && sd(&to[5][3]) < 0.0215 && sd(&to[5][3]) < sd(&to[0][3]) - 0.0015,
+               "every sensor, TO at 30 %%: %+.1f / %.1f ms", 1e3 * bias(&to[5][3]), 1e3 * sd(&to[5][3]));
   /* the two shank sensors agree foot by foot far better than either agrees with the heel pressure */
   GD_CHECK(nfoot == 38 && sd_of(off_acc, nfoot) < 0.5 * sd_of(off_pr, nfoot));
   /* toe-off markers (docs/gyro.md §4.2): every one found at every contact; the valley is the detector's

@@ -199,6 +199,18 @@ static void run(int with_standing) {
  * shank is left out. The "foot" here is the walker's shank motion seen by a
  * second, differently mounted sensor (a stand-in: what is tested is the
  * plumbing and the signs, the foot rules on real feet in test_events_gaitmap) */
+/* the events of `side` in a and in b: the same times and types, in the same order */
+static int same_side_events(const gdGaitResult* a, const gdGaitResult* b, int side) {
+  size_t i = 0, j = 0;
+  for (;;) {
+    while (i < a->nev && a->ev[i].side != side) i++;
+    while (j < b->nev && b->ev[j].side != side) j++;
+    if (i == a->nev || j == b->nev) return i == a->nev && j == b->nev;
+    if (a->ev[i].time != b->ev[j].time || a->ev[i].type != b->ev[j].type) return 0;
+    i++, j++;
+  }
+}
+
 static void test_foot(void) {
   gdSynthSettings s = gd_synth_default_settings;
   s.n_strides = 12;
@@ -237,14 +249,41 @@ static void test_foot(void) {
   gdGaitInput shank_only = in;
   shank_only.gyro[GD_RIGHT][GD_FOOT] = NULL, shank_only.naxes[GD_RIGHT][GD_FOOT] = 0;
   GD_CHECK_EQ_INT(gd_gait_analyze(&rs, &shank_only, NULL), GD_OK);
-  int same = 1; /* the right leg's events are those of its shank without the foot */
+  /* the right leg's heel strikes and mid-swings are those of its shank without the foot, its
+   * toe-offs the mean of the knee's marker (without the foot) and the foot's toe-off (the foot
+   * alone, foot rules); with to_foot 0 every event is the shank's without the foot */
+  gdGaitInput foot_only = in;
+  foot_only.gyro[GD_RIGHT][GD_THIGH] = foot_only.gyro[GD_RIGHT][GD_SHANK] = NULL;
+  foot_only.naxes[GD_RIGHT][GD_THIGH] = foot_only.naxes[GD_RIGHT][GD_SHANK] = 0;
+  gdGaitSettings no_foot = gd_gait_default_settings;
+  no_foot.to_foot = 0;
+  gdGaitResult rf, rn;
+  GD_CHECK_EQ_INT(gd_gait_analyze(&rf, &foot_only, NULL), GD_OK);
+  GD_CHECK_EQ_INT(gd_gait_analyze(&rn, &in, &no_foot), GD_OK);
+  int same = 1, nto_r = 0, mean_to = 0;
   for (size_t i = 0, j = 0; i < r.nev || j < rs.nev;) {
     if (i < r.nev && r.ev[i].side != GD_RIGHT) { i++; continue; }
     if (j < rs.nev && rs.ev[j].side != GD_RIGHT) { j++; continue; }
-    same &= i < r.nev && j < rs.nev && r.ev[i].time == rs.ev[j].time && r.ev[i].type == rs.ev[j].type;
+    int ok = i < r.nev && j < rs.nev && r.ev[i].type == rs.ev[j].type;
+    if (ok && r.ev[i].type == GD_EVENT_TO) {
+      double best = INFINITY; /* the foot's toe-off nearest to the knee's */
+      for (size_t k = 0; k < rf.nev; k++)
+        if (rf.ev[k].side == GD_RIGHT && rf.ev[k].type == GD_EVENT_TO &&
+            fabs(rf.ev[k].time - rs.ev[j].time) < fabs(best - rs.ev[j].time))
+          best = rf.ev[k].time;
+      nto_r++;
+      mean_to += fabs(best - rs.ev[j].time) <= GD_TO_FOOT_WINDOW_S &&
+                 fabs(r.ev[i].time - 0.5 * (rs.ev[j].time + best)) < 1e-9 && r.ev[i].time != rs.ev[j].time;
+    } else {
+      same &= ok && r.ev[i].time == rs.ev[j].time;
+    }
     i++, j++;
   }
-  GD_CHECK(same);
+  printf("thigh + shank + foot: %d of %d right toe-offs the mean of the knee's and the foot's\n", mean_to, nto_r);
+  GD_CHECK(same && nto_r >= 10 && mean_to >= nto_r - 1);
+  GD_CHECK(same_side_events(&rn, &rs, GD_RIGHT));
+  gd_gait_free(&rf);
+  gd_gait_free(&rn);
   gd_gait_free(&rs);
   gd_gait_free(&r);
   /* the right leg with its shank and foot but no thigh: the shank's heel strikes, the foot's
@@ -300,6 +339,11 @@ static void test_foot(void) {
   gdEvent e1 = {.time = 1.0, .index = 100, .type = GD_EVENT_TO, .side = GD_RIGHT};
   GD_CHECK_EQ_INT(gd_events_refine_to_foot(&e1, 1, GD_RIGHT, NULL, n, 0.0, tr.rate_hz, NULL, NULL), GD_ERR_ARG);
   GD_CHECK_EQ_INT(gd_events_refine_to_foot(&e1, 1, GD_RIGHT, foot[GD_RIGHT], n, 0.0, 0.0, NULL, NULL), GD_ERR_ARG);
+  const double bad_weight[3] = {0.0, 1.5, NAN};
+  for (int k = 0; k < 3; k++)
+    GD_CHECK_EQ_INT(gd_events_fuse_to_foot(&e1, 1, GD_RIGHT, foot[GD_RIGHT], n, 0.0, tr.rate_hz, NULL, bad_weight[k],
+                                           NULL), GD_ERR_ARG);
+  GD_CHECK(e1.time == 1.0 && e1.index == 100);
 
   gdGaitSettings gs = gd_gait_default_settings;
   gs.events_from = 7; /* not a segment */

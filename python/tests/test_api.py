@@ -282,12 +282,20 @@ def test_gyro_threads_and_hs_impact(data, cli, tmp_path):
 
 def test_gyro_events_from(data, cli, tmp_path):
     """The full Marpino map (thigh, shank and foot IMUs): the events come from
-    the shanks (those of the map without its feet); events_from="foot" takes
-    the feet's, as `--events-from foot`, in gyro() and analyze()."""
+    the shanks (the heel strikes and mid-swings of the map without its feet;
+    the toe-offs move halfway to the feet's, within the 0.15 s they are sought
+    in); events_from="foot" takes the feet's, as `--events-from foot`, in
+    gyro() and analyze()."""
     rec = need(data / "marpino-walking-young/20180518_1.csv")
     full, m = MARPINO_MAP, _marpino_map_without(tmp_path, "foot")
     a = gaitdyn.gyro(rec, map=full, as_pandas=False)
-    assert a["events"].tobytes() == gaitdyn.gyro(rec, map=m, as_pandas=False)["events"].tobytes()
+    b = gaitdyn.gyro(rec, map=m, as_pandas=False)
+    ea, eb = a["events"], b["events"]
+    assert len(ea) == len(eb) > 20 and list(ea["type"]) == list(eb["type"])
+    to = ea["type"] == "TO"
+    assert ea[~to].tobytes() == eb[~to].tobytes()
+    d = np.abs(ea["time_s"][to] - eb["time_s"][to])
+    assert (d > 0).sum() >= to.sum() - 1 and d.max() <= 0.075
     cli("gyro", "--map", full, rec, "--events-from", "foot", "-o", tmp_path / "s.csv",
         "--events", tmp_path / "e.csv")
     f = gaitdyn.gyro(rec, map=full, events_from="foot", as_pandas=False)

@@ -571,8 +571,13 @@ gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, const doubl
 
 gdStatus gd_events_refine_to_foot(gdEvent* ev, size_t nev, int side, const double* w_foot, size_t n,
                                   double t0, double rate_hz, const gdEventSettings* s, size_t* n_refined) {
+  return gd_events_fuse_to_foot(ev, nev, side, w_foot, n, t0, rate_hz, s, 1.0, n_refined);
+}
+
+gdStatus gd_events_fuse_to_foot(gdEvent* ev, size_t nev, int side, const double* w_foot, size_t n, double t0,
+                                double rate_hz, const gdEventSettings* s, double weight, size_t* n_refined) {
   if (n_refined) *n_refined = 0;
-  if ((!ev && nev) || !w_foot || !(rate_hz > 0)) return GD_ERR_ARG;
+  if ((!ev && nev) || !w_foot || !(rate_hz > 0) || !(weight > 0 && weight <= 1)) return GD_ERR_ARG;
   if (!s) s = &gd_events_foot_settings;
   size_t cap = gd_events_capacity(n, rate_hz, s), nf = 0;
   gdEvent* fe = gdi_malloc((cap + 1) * sizeof *fe);
@@ -593,11 +598,13 @@ gdStatus gd_events_refine_to_foot(gdEvent* ev, size_t nev, int side, const doubl
     }
     /* the nearer of it and the one before (a tie: the later) */
     size_t j = lo == nt || (lo > 0 && ev[e].time - fe[lo - 1].time < fe[lo].time - ev[e].time) ? lo - 1 : lo;
-    double t = fe[j].time, tb, ta;
-    if (!(fabs(t - ev[e].time) <= GD_TO_FOOT_WINDOW_S)) continue;
+    if (!(fabs(fe[j].time - ev[e].time) <= GD_TO_FOOT_WINDOW_S)) continue;
+    /* weight 1: the foot's time and sample exactly */
+    double t = weight == 1 ? fe[j].time : (1 - weight) * ev[e].time + weight * fe[j].time, tb, ta;
     leg_neighbours(ev, nev, e, side, &tb, &ta);
     if (!(t > tb && t < ta)) continue;
-    ev[e].time = t, ev[e].index = fe[j].index;
+    ev[e].index = weight == 1 ? fe[j].index : lround((t - t0) * rate_hz);
+    ev[e].time = t;
     if (n_refined) (*n_refined)++;
   }
   gdi_free(fe);

@@ -362,9 +362,10 @@ static gdStatus turns_and_temporal(gdGaitResult* r, const gaitRun* q, const gdTe
 }
 
 /* on every leg whose events come from its shank, the toe-offs at the knee's
- * flexion-rate peak with a thigh (gd_events_refine_to_knee, s->to_knee), else
- * at the foot's toe-off with a foot (gd_events_refine_to_foot, s->to_foot;
- * docs/gyro.md §4.2): each leg's run ev_legs[leg0, leg1) (its thigh signed),
+ * flexion-rate peak with a thigh (gd_events_refine_to_knee, s->to_knee); with
+ * a foot too (s->to_foot) the mean of that and the foot's toe-off, without a
+ * thigh the foot's toe-off (gd_events_fuse_to_foot; docs/gyro.md §4.2): each
+ * leg's run ev_legs[leg0, leg1) (its thigh signed),
  * then r's sorted events again and each stride's toe-off (the leg's first
  * toe-off after the stride's heel strike, as gd_events_strides took it: both
  * moves keep the leg's events in order) */
@@ -375,14 +376,15 @@ static gdStatus refined_toe_offs(gdGaitResult* r, gdEvent* ev_legs, const size_t
     if (r->event_segment[side] != GD_SHANK || !r->w[side][GD_SHANK]) continue;
     gdEvent* ev = ev_legs + leg0[side];
     size_t ne = leg1[side] - leg0[side];
-    if (r->w[side][GD_THIGH] && s->to_knee)
+    int knee = r->w[side][GD_THIGH] && s->to_knee, foot = r->w[side][GD_FOOT] && s->to_foot;
+    if (knee)
       GD_TRY(gd_events_refine_to_knee(ev, ne, side, r->w[side][GD_SHANK], r->w[side][GD_THIGH], r->n, r->t0,
                                       r->rate_hz, es, NULL));
-    else if (!r->w[side][GD_THIGH] && r->w[side][GD_FOOT] && s->to_foot)
-      GD_TRY(gd_events_refine_to_foot(ev, ne, side, r->w[side][GD_FOOT], r->n, r->t0, r->rate_hz, es_foot, NULL));
-    else
-      continue;
-    moved = 1;
+    /* the knee's marker and the foot's toe-off, from sensors on two segments, are averaged */
+    if (foot)
+      GD_TRY(gd_events_fuse_to_foot(ev, ne, side, r->w[side][GD_FOOT], r->n, r->t0, r->rate_hz, es_foot,
+                                    knee ? 0.5 : 1.0, NULL));
+    moved |= knee || foot;
   }
   if (!moved) return GD_OK;
   gdEvent* ev = NULL;

@@ -201,6 +201,18 @@ GD_API gdStatus gd_events_refine_to_knee(gdEvent* ev, size_t nev, int side, cons
 GD_API gdStatus gd_events_refine_to_foot(gdEvent* ev, size_t nev, int side, const double* w_foot, size_t n,
                                          double t0, double rate_hz, const gdEventSettings* s, size_t* n_refined);
 
+/* The same with the foot's toe-off weighted: each toe-off of `side` moves to (1 − weight)·t +
+ * weight·t_foot, t_foot the foot's toe-off nearest to t within GD_TO_FOOT_WINDOW_S, when that time
+ * lies strictly between the leg's events before and after it; weight in (0, 1] (1:
+ * gd_events_refine_to_foot), else GD_ERR_ARG. For a leg whose toe-offs are already the knee's
+ * flexion-rate peak (gd_events_refine_to_knee) gd_gait_analyze averages the two (weight 0.5:
+ * two sensors on two segments, whose mounting offsets are independent): on 19 real walks against
+ * the 30 % toe-pressure release, bias / SD +6.5 / 20.0 ms, the knee's alone +5.4 / 22.5 ms, the
+ * foot's alone +7.5 / 26.0 ms (docs/gyro.md §4.2). */
+GD_API gdStatus gd_events_fuse_to_foot(gdEvent* ev, size_t nev, int side, const double* w_foot, size_t n,
+                                       double t0, double rate_hz, const gdEventSettings* s, double weight,
+                                       size_t* n_refined);
+
 /* Sort events by time (stable; for merging the legs). */
 GD_API void gd_events_sort(gdEvent* ev, size_t n);
 

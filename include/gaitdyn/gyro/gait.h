@@ -47,7 +47,9 @@
  * strikes are 19.5 ms from the heel pressure with no missed or extra one,
  * the foot rules' 71.5 ms with 6 missed and 5 extra; without a thigh its
  * toe-offs are then the foot's (gdGaitSettings.to_foot: +6.3 / 25.4 ms
- * from the toe release there, the shank's valley −18.9 / 35.0 ms). The
+ * from the toe release there, the shank's valley −18.9 / 35.0 ms), with a
+ * thigh the mean of the foot's and the knee's (+6.5 / 20.0 ms, the knee's
+ * alone +5.4 / 22.5 ms). The
  * foot's axis is the principal direction of its rate, signed by the shank
  * of its leg when there is one (correlation), else by the skewness of its
  * 0.3-2 Hz rate (gd_imu_axis_sign_foot). A thigh on a leg without a shank
@@ -100,9 +102,10 @@ typedef struct gdGaitSettings {
   int to_knee;              /* 1: a leg with a thigh whose events come from its shank gets its toe-offs at the knee's
                                flexion-rate peak (gd_events_refine_to_knee; default 1); 0: the shank's pre-swing
                                valley, as without a thigh */
-  int to_foot;              /* 1: a leg whose events come from its shank, with a foot sensor and no thigh, gets its
-                               toe-offs from the foot (gd_events_refine_to_foot; default 1); 0: the shank's
-                               pre-swing valley. With a thigh, to_knee decides */
+  int to_foot;              /* 1: a leg whose events come from its shank and that has a foot sensor takes the foot's
+                               toe-offs (gd_events_fuse_to_foot; default 1): without a thigh (or with to_knee 0) in
+                               place of the shank's pre-swing valley, with a thigh averaged with the knee's marker
+                               (to_knee). 0: the valley, or the knee's marker alone */
   int events_from;          /* a leg with both a shank and a foot sensor: GD_SHANK (default; 0 is the same) takes
                                its events from the shank, GD_FOOT from the foot (foot rules); a leg with one of
                                them uses that one. Other values: GD_ERR_ARG */

@@ -4,7 +4,8 @@
 # the heel strikes move by less than the impact window's width, toe-offs and
 # mid-swings stay, the stride times change, summary.json names the legs, and
 # the strides are those of gaitdyn gyro --hs-impact. With the foot IMUs (the
-# full map) the same; with --events-from foot a note says the option had no
+# full map) the same heel strikes (the toe-offs the mean of the knee's and the
+# foot's); with --events-from foot a note says the option had no
 # effect.
 . "$SRCDIR/tests/cli/lib/marpino_shank.inc" # F, M, L, shank.json (exit 77 without the data)
 set -e
@@ -18,6 +19,7 @@ tr -d '\n\t ' < b/summary.json | grep -o '"hs_impact":{"legs":\[[^]]*\]'
 "$GAITDYN" gyro -q --hs-impact --map shank.json "$F" -o g.csv > /dev/null
 cmp -s <(cut -d, -f1-9 b/strides.csv) <(cut -d, -f1-9 g.csv) && echo "strides as gaitdyn gyro --hs-impact"
 "$GAITDYN" analyze -q --hs-impact --map "$M" "$F" -o d --no-report > /dev/null
-cmp -s b/strides.csv d/strides.csv && echo "with foot IMUs: strides as without them"
+cmp -s <(cut -d, -f1,2,4,5 b/strides.csv) <(cut -d, -f1,2,4,5 d/strides.csv) &&
+  echo "with foot IMUs: heel strikes and stride times as without them"
 "$GAITDYN" analyze -q --events-from foot --hs-impact --map "$M" "$F" -o c --no-report 2>&1 > /dev/null |
   sed -n 's/^.*note: //p'
