@@ -333,8 +333,8 @@ static void check_spatial(const gdGaitResult* r, const FuzzRec* f) {
   free(sp2);
 }
 
-/* foot legs: stride length by zero-velocity updates with an accelerometer made
- * from the same samples (the gyroscope's axes turned, plus gravity on z):
+/* legs with a foot and no thigh: stride length by zero-velocity updates with an
+ * accelerometer made from the same samples (the gyroscope's axes turned, plus gravity on z):
  * finite or NaN lengths, never negative; a heading change within ±π */
 static void check_zupt(const gdGaitResult* r, const FuzzRec* f) {
   gdGaitRecording rec;
@@ -358,7 +358,8 @@ static void check_zupt(const gdGaitResult* r, const FuzzRec* f) {
   GD_FUZZ_REQUIRE(gd_zupt_gait(sp, &cnt, r, &rec, NULL) == GD_OK);
   size_t finite = 0;
   for (size_t j = 0; j < r->nst; j++) {
-    int side = r->st[j].side, foot_leg = rec.acc[side][GD_FOOT] && !r->w[side][GD_SHANK];
+    /* zupt.h: every leg without a thigh with a 3-axis foot IMU, whichever sensor timed it */
+    int side = r->st[j].side, foot_leg = rec.acc[side][GD_FOOT] && r->w[side][GD_FOOT] && !r->w[side][GD_THIGH];
     double L = sp[j].stride_length, v = sp[j].velocity;
     if (!foot_leg) GD_FUZZ_REQUIRE(isnan(L) && isnan(v)); /* untouched */
     else GD_FUZZ_REQUIRE(isnan(L) || (L >= 0 && isfinite(L) && v >= 0));
