@@ -5,7 +5,8 @@
  * with a smaller range of motion, longer double support, a hesitant first and
  * last step, more sensor noise and a bias step, little standing — where the
  * mapping of the events is known, and the detector (gd_gait_analyze, shank
- * alone and thigh + shank, axes and signs found blind) scored against the
+ * alone, thigh + shank, and thigh + shank + foot, whose toe-offs are the mean
+ * of the knee's and the foot's; axes and signs found blind) scored against the
  * pressure reference computed on the transformed data (marpino_ref.h, the
  * method of test_events_marpino).
  *
@@ -64,7 +65,8 @@ static const xform xforms[] = {
      3.0, 5.0, 1.0, 0.5},
 };
 #define NXF (sizeof xforms / sizeof xforms[0])
-#define NVAR 2 /* thigh + shank, shank only */
+#define NVAR 3 /* thigh + shank, shank only, thigh + shank + foot */
+static const char* const vname[NVAR] = {"thigh + shank", "shank only", "thigh + shank + foot"};
 
 /* deterministic Gaussian noise (xorshift64*, Box-Muller) */
 static double gauss(uint64_t* s) {
@@ -99,6 +101,7 @@ typedef struct warped {
   double* tau;         /* s: warped time of each kept original sample (from 0), n0 */
   size_t i0, n0;       /* the kept original samples [i0, i0 + n0) */
   double* gyro[2][GD_NSEG];
+  double* foot[2];     /* the foot IMU transformed as the other segments (gyro[s][GD_FOOT]: resampled only) */
   double* press[2][2]; /* [side][heel, toe] */
 } warped;
 
@@ -106,7 +109,7 @@ static void warped_free(warped* W) {
   free(W->tau);
   for (int s = 0; s < 2; s++) {
     for (int g = 0; g < GD_NSEG; g++) free(W->gyro[s][g]);
-    free(W->press[s][0]), free(W->press[s][1]);
+    free(W->foot[s]), free(W->press[s][0]), free(W->press[s][1]);
   }
   memset(W, 0, sizeof *W);
 }
@@ -179,9 +182,11 @@ static void transform(warped* W, const xform* X, const gdGaitRecording* rec, con
   for (int s = 0; s < 2; s++) {
     for (int g = 0; g < GD_NSEG; g++)
       if (rec->in.gyro[s][g]) W->gyro[s][g] = malloc(3 * W->n * sizeof(double));
+    W->foot[s] = malloc(3 * W->n * sizeof(double));
     for (int p = 0; p < 2; p++) W->press[s][p] = malloc(W->n * sizeof(double));
   }
   double t_step = map_time(W, t0, rate, 0.5 * (wa + wb)) - W->t0;
+  uint64_t foot_seed = seed ^ 0xD1B54A32D192ED03ull;
   size_t k = 0;
   for (size_t j = 0; j < W->n; j++) {
     double tj = (double)j / rate;
@@ -196,8 +201,12 @@ static void transform(warped* W, const xform* X, const gdGaitRecording* rec, con
         for (int a = 0; a < 3; a++) {
           double v = (1 - f) * x[3 * (i0 + k) + a] + f * x[3 * (i0 + k + 1) + a];
           double noise = X->noise_dps > 0 ? X->noise_dps * GD_DEG * gauss(&seed) : 0.0;
-          /* the foot IMU serves the reference only (its swing test): resampled, not scaled */
+          /* the reference's swing test sees the foot IMU resampled, not scaled; the detector
+           * sees it transformed as the others (its noise from a stream of its own, so that the
+           * other segments' noise is that of the runs without the foot) */
           W->gyro[s][g][3 * j + a] = g == GD_FOOT ? v : gain * v + noise + add;
+          if (g == GD_FOOT)
+            W->foot[s][3 * j + a] = gain * v + add + (X->noise_dps > 0 ? X->noise_dps * GD_DEG * gauss(&foot_seed) : 0.0);
         }
       }
       for (int p = 0; p < 2; p++)
@@ -330,7 +339,7 @@ static void check_xform(const xform* X, const result res[NVAR], const refcheck* 
                    R->to.missed, R->to.extra);
     }
     double k = X->tier == 0 ? 1.0 : X->tier == 1 ? 1.16 : 1.5;
-    GD_CHECK_MSG(hs < k * S * (v == 0 ? 0.0225 : 0.0215), "%s, variant %d: HS mean |error| %.1f ms", nm, v, 1e3 * hs);
+    GD_CHECK_MSG(hs < k * S * (v != 1 ? 0.0225 : 0.0215), "%s, variant %d: HS mean |error| %.1f ms", nm, v, 1e3 * hs);
     GD_CHECK_MSG(st < k * S * 0.0155, "%s, variant %d: stride time mean |error| %.1f ms", nm, v, 1e3 * st);
     GD_CHECK_MSG(tosd < k * S * 0.055, "%s, variant %d: TO SD %.1f ms", nm, v, 1e3 * tosd);
   }
@@ -385,7 +394,8 @@ int main(void) {
         gdGaitInput in = {.n = W.n, .t0 = W.t0, .rate_hz = rate};
         for (int s = 0; s < 2; s++) {
           in.gyro[s][GD_SHANK] = W.gyro[s][GD_SHANK], in.naxes[s][GD_SHANK] = 3;
-          if (v == 0) in.gyro[s][GD_THIGH] = W.gyro[s][GD_THIGH], in.naxes[s][GD_THIGH] = 3;
+          if (v != 1) in.gyro[s][GD_THIGH] = W.gyro[s][GD_THIGH], in.naxes[s][GD_THIGH] = 3;
+          if (v == 2) in.gyro[s][GD_FOOT] = W.foot[s], in.naxes[s][GD_FOOT] = 3;
         }
         gdGaitResult r;
         st = gd_gait_analyze(&r, &in, NULL);
@@ -399,7 +409,7 @@ int main(void) {
             (res[x][v].hs.missed + res[x][v].hs.extra + res[x][v].to.missed + res[x][v].to.extra >
              before[0].missed + before[0].extra + before[1].missed + before[1].extra))
           printf("%s: %s, %s: HS missed %d extra %d, TO missed %d extra %d\n", marpino_trials[tr],
-                 xforms[x].name, v ? "shank" : "thigh + shank", res[x][v].hs.missed - before[0].missed,
+                 xforms[x].name, vname[v], res[x][v].hs.missed - before[0].missed,
                  res[x][v].hs.extra - before[0].extra, res[x][v].to.missed - before[1].missed,
                  res[x][v].to.extra - before[1].extra);
         gd_gait_free(&r);
@@ -410,7 +420,6 @@ int main(void) {
     gd_gait_recording_free(&rec);
   }
 
-  static const char* const vname[NVAR] = {"thigh + shank", "shank only"};
   for (size_t x = 0; x < NXF; x++) {
     const refcheck* c = &rc[x];
     printf("%s (mean stretch %.2f):\n", xforms[x].name, stretch_sum[x]);
@@ -429,6 +438,15 @@ int main(void) {
       printf("    stride time: n %d, mean |error| %.1f ms\n", R->st_n, 1e3 * R->st_abs / (R->st_n ? R->st_n : 1));
     }
     check_xform(&xforms[x], res[x], c, stretch_sum[x]);
+    /* with the foot: the thigh + shank heel strikes exactly; the toe-offs, the mean of the knee's and
+     * the foot's, found as often and closer to the 30 % release (today 2.9-7.5 ms lower SD) */
+    const result *K = &res[x][0], *F = &res[x][2];
+    GD_CHECK_MSG(F->hs.n == K->hs.n && F->hs.sum == K->hs.sum && F->hs.missed == K->hs.missed &&
+                 F->hs.extra == K->hs.extra, "%s: heel strikes with the foot differ", xforms[x].name);
+    GD_CHECK_MSG(F->to30.missed == K->to30.missed && F->to30.extra == K->to30.extra &&
+                 F->to.missed == K->to.missed && F->to.extra == K->to.extra &&
+                 sd(&F->to30) < sd(&K->to30) - 0.002, "%s: TO (30 %%) with the foot SD %.1f ms, without %.1f ms",
+                 xforms[x].name, 1e3 * sd(&F->to30), 1e3 * sd(&K->to30));
   }
   /* amplitude invariance: with the thresholds in proportion to the walker's own swing, a smaller
    * range of motion at the same timing finds the same heel strikes */
