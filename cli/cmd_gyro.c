@@ -182,7 +182,9 @@ static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char
     }
   for (int s = 0; s < 2; s++)
     if (r->event_segment[s] == GD_FOOT) printf("  %-5s events from the foot (foot rules)\n", side_name[s]);
-    else if (r->sensor[s][GD_FOOT].present) printf("  %-5s events from the shank, not the foot\n", side_name[s]);
+    else if (r->sensor[s][GD_FOOT].present) /* the defaults' to_knee and to_foot (gait.h) */
+      printf("  %-5s events from the shank, not the foot; toe-offs %s\n", side_name[s],
+             r->w[s][GD_THIGH] ? "the mean of the knee's and the foot's" : "the foot's");
   printf("strides: %zu (bouts %d, turn strides %zu, terminal strides %zu, still %.1f s)\n", r->nst, r->nbout,
          r->n_turn, r->n_terminal, r->still_s);
   if (sl_note) printf("stride length: %s\n", sl_note);
