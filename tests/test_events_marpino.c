@@ -55,6 +55,7 @@
 #include "to_markers.h"
 
 
+#define MAXST 256 /* strides kept per variant (104 in the 19 walks) */
 #define NVAR 6 /* thigh + shank, shank only, shank refined by its accelerometer, the foot IMUs, shank + foot,
                  every sensor */
 /* the impact window around the gyroscope's heel strike (events.h) */
@@ -170,6 +171,8 @@ int main(void) {
   static tomStats tom_st[2][TOM_N][NTHR + 1];
   static double mk[2][2][MAXREF][TOM_N]; /* [variant][side][contact]: this trial's markers */
   static tomStats foot_p[NTHR];          /* the foot IMU's toe-off against the toe release, by foot */
+  static double st_err[NVAR][MAXST];     /* |stride-time error| of each stride, s */
+  static int st_first[NVAR][MAXST], nst_err[NVAR]; /* a foot's first stride */
   int full_same = 0, full_foot = 0; /* walks whose full recording gives the thigh + shank events; the foot's */
   double floor_sum = 0; /* sum over feet of n·|mean offset|: the error left with no scatter within a foot */
   int floor_n = 0;
@@ -315,6 +318,7 @@ int main(void) {
           if (isnan(mhs[k]) || isnan(mhs[k + 1])) continue;
           double e = (mhs[k + 1] - mhs[k]) - (R->hs[k + 1] - R->hs[k]);
           stt[v].st_abs += fabs(e), stt[v].st_n++;
+          if (nst_err[v] < MAXST) st_err[v][nst_err[v]] = fabs(e), st_first[v][nst_err[v]++] = k == 0;
         }
       }
       gd_gait_free(&r);
@@ -333,8 +337,7 @@ int main(void) {
                                           "shank only, heel strikes refined by the shank accelerometer's impact",
                                           "foot IMUs, foot rules (the pressure's own sensor; not a shank result)",
                                           "shank + foot, no thigh (events from the shank, toe-offs from the foot)",
-                                          "thigh + shank + foot, every sensor as read (the shipped map: events from the "
-                                          "shank, toe-offs the mean of the knee's and the foot's)"};
+                                          "every sensor (the shipped map): toe-offs the knee's and the foot's mean"};
   for (int v = 0; v < NVAR; v++) {
     printf("%s:\n", vname[v]);
     print_stats("  ", "HS", &hs[v]);
@@ -346,8 +349,17 @@ int main(void) {
       snprintf(what, sizeof what, "TO (%.0f %% release)", 100 * to_thr[q]);
       print_stats("  ", what, &to[v][q]);
     }
-    printf("  stride time: n %d, mean |error| %.1f ms\n", stt[v].st_n,
-           1e3 * stt[v].st_abs / (stt[v].st_n ? stt[v].st_n : 1));
+    /* where the stride-time error sits: each foot's first stride (from the first contact after the
+     * initiation step) against the others */
+    double later = 0;
+    int nlater = 0;
+    for (int j = 0; j < nst_err[v]; j++)
+      if (!st_first[v][j]) later += st_err[v][j], nlater++;
+    printf("  stride time: n %d, mean |error| %.1f ms, median %.1f ms, p90 %.1f ms; without each foot's first "
+           "stride: n %d, mean |error| %.1f ms\n", stt[v].st_n, 1e3 * stt[v].st_abs / (stt[v].st_n ? stt[v].st_n : 1),
+           1e3 * quantile(st_err[v], (size_t)nst_err[v], 0.5), 1e3 * quantile(st_err[v], (size_t)nst_err[v], 0.9),
+           nlater, 1e3 * later / (nlater ? nlater : 1));
+    GD_CHECK(nst_err[v] == stt[v].st_n && nst_err[v] > 0);
     tomSummary tm = tom_summary(&term_hs[v]);
     printf("  termination contacts (the final landings, not scored): a heel strike on %d of the 38 feet, from the "
            "final swing's end in the pressure %+.0f ms (%+.0f to %+.0f)\n", tm.n, 1e3 * tm.bias, 1e3 * term_hs[v].emin,
