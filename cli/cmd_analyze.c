@@ -76,6 +76,8 @@ static void help(FILE* f) {
           "  --events-from S      gyroscope recordings, a leg with both a shank and a foot\n"
           "                       gyroscope: its events from the shank (default) or the foot\n"
           "                       (as gaitdyn gyro --events-from)\n"
+          "  --toe-offs M         gyroscope recordings: what times a leg's toe-offs, auto\n"
+          "                       (default), shank, knee or foot (as gaitdyn gyro --toe-offs)\n"
           "  --threads N          threads that parse a gyroscope CSV (default one per CPU, at\n"
           "                       most 4; 1: this one only); the results are the same\n"
           "  --cutoff HZ          zero-lag low-pass of the angles (and of markers and forces for\n"
@@ -331,6 +333,11 @@ int gd_cmd_analyze(int argc, char** argv) {
         return gd_args_usage("gaitdyn analyze: --events-from '%s': expected shank or foot\n", v);
       }
       s.events_from = strcmp(v, "foot") ? GD_SHANK : GD_FOOT;
+    } else if ((v = gd_args_value(argc, argv, &i, "--toe-offs", &miss))) {
+      if ((s.toe_offs = gd_gait_toe_offs_parse(v)) < 0) {
+        free(inputs);
+        return gd_args_usage("gaitdyn analyze: --toe-offs '%s': expected auto, shank, knee or foot\n", v);
+      }
     } else if ((v = gd_args_value(argc, argv, &i, "--threads", &miss))) {
       long n;
       if (!gd_args_whole(v, 1, 64, &n)) {

@@ -39,7 +39,7 @@ static void help(FILE* f) {
           "usage: gaitdyn gyro IN.csv -o STRIDES.csv [--events EVENTS.csv] [--json SUMMARY.json]\n"
           "                    [--thigh-length M --shank-length M | --height M]\n"
           "                    [--axis x|y|z [--flip]] [--rate HZ] [--map MAP.json] [--hs-impact]\n"
-          "                    [--events-from shank|foot]\n"
+          "                    [--events-from shank|foot] [--toe-offs auto|shank|knee|foot]\n"
           "                    [--threads N] [-q]\n"
           "       gaitdyn gyro --map XSENS.json DIR|FILE... -o STRIDES.csv [options]\n\n"
           "Gait events (heel strike HS, toe-off TO, mid-swing MS), temporal parameters and\n"
@@ -102,6 +102,14 @@ static void help(FILE* f) {
           "                        heel strike 20.3 ms mean |error| from the shank (with the thigh),\n"
           "                        71.5 ms and 6 missed / 5 extra from the foot. A leg with only one\n"
           "                        of them uses that one\n"
+          "  --toe-offs M          what times the toe-offs of a leg whose events come from its\n"
+          "                        shank: auto (default) the knee's flexion-rate peak with a thigh,\n"
+          "                        the foot's toe-off with a foot, their mean with both; shank: the\n"
+          "                        shank's pre-swing valley; knee: the knee's where there is a\n"
+          "                        thigh; foot: the foot's where there is a foot (else the valley).\n"
+          "                        Against the 30 %% toe-pressure release on 19 real walks\n"
+          "                        (docs/gyro.md 4.2), bias / SD: valley -18.9 / 35.0 ms, knee\n"
+          "                        +5.4 / 22.5, foot +6.3 / 25.4, mean of both +6.5 / 20.0\n"
           "  --threads N           threads that parse a CSV (default: one per CPU, at most 4;\n"
           "                        1: this one only); the results are the same\n"
           "  -q, --quiet           no progress bar (drawn on stderr, when it is a terminal,\n"
@@ -168,7 +176,7 @@ static int write_events(const char* path, const gdGaitResult* r) {
   return 0;
 }
 
-static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char* sl_note) {
+static void print_summary(const gdGaitResult* r, const gdGaitSettings* gs, const gdSpatial* sp, const char* sl_note) {
   printf("sensors:\n");
   for (int s = 0; s < 2; s++)
     for (int g = 0; g < GD_NSEG; g++) {
@@ -182,9 +190,14 @@ static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char
     }
   for (int s = 0; s < 2; s++)
     if (r->event_segment[s] == GD_FOOT) printf("  %-5s events from the foot (foot rules)\n", side_name[s]);
-    else if (r->sensor[s][GD_FOOT].present) /* the defaults' to_knee and to_foot (gait.h) */
+    else if (r->sensor[s][GD_FOOT].present) {
+      int knee = r->w[s][GD_THIGH] && gs->to_knee, foot = gs->to_foot; /* gait.h, refined_toe_offs */
       printf("  %-5s events from the shank, not the foot; toe-offs %s\n", side_name[s],
-             r->w[s][GD_THIGH] ? "the mean of the knee's and the foot's" : "the foot's");
+             knee && foot ? "the mean of the knee's and the foot's"
+             : knee       ? "the knee's"
+             : foot       ? "the foot's"
+                          : "the shank's valleys");
+    }
   printf("strides: %zu (bouts %d, turn strides %zu, terminal strides %zu, still %.1f s)\n", r->nst, r->nbout,
          r->n_turn, r->n_terminal, r->still_s);
   if (sl_note) printf("stride length: %s\n", sl_note);
@@ -275,6 +288,10 @@ int gd_cmd_gyro(int argc, char** argv) {
       if (strcmp(v, "shank") && strcmp(v, "foot"))
         return gd_args_usage("%s: --events-from: expected shank or foot, got '%s'\n", CMD, v);
       gs.events_from = strcmp(v, "foot") ? GD_SHANK : GD_FOOT;
+    } else if (!strcmp(a, "--toe-offs")) {
+      NEED_VALUE();
+      if (gd_gait_set_toe_offs(&gs, gd_gait_toe_offs_parse(v)) != GD_OK)
+        return gd_args_usage("%s: --toe-offs: expected auto, shank, knee or foot, got '%s'\n", CMD, v);
     } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
       quiet = 1;
     } else if (a[0] == '-' && a[1]) {
@@ -422,7 +439,7 @@ int gd_cmd_gyro(int argc, char** argv) {
   if (impact_legs)
     printf("heel strikes: refined by the shank accelerometer's impact (%s)\n",
            impact_legs == 3 ? "left and right" : side_name[impact_legs == 2]);
-  print_summary(&r, sp, sl_note);
+  print_summary(&r, &gs, sp, sl_note);
   rc = GD_EXIT_OK;
 
 done:

@@ -149,6 +149,8 @@ typedef struct gdGaitInput { const double* gyro[2][3]; int naxes[2][3]; size_t n
   double rate_hz; int axis_given; double axis[3]; } gdGaitInput;
 typedef struct gdGaitSettings { int events_from; ...; } gdGaitSettings;
 extern const gdGaitSettings gd_gait_default_settings;
+gdStatus gd_gait_set_toe_offs(gdGaitSettings* s, int choice);
+int gd_gait_toe_offs_parse(const char* name);
 typedef struct gdGaitResult { double* w[2][3]; int event_segment[2]; size_t n; double t0;
   double rate_hz; gdEvent* ev; size_t nev; gdStride* st; size_t nst; gdTemporal* tp;
   double* net_rot; int nbout; size_t n_turn; double still_s; ...; } gdGaitResult;
@@ -272,7 +274,7 @@ typedef struct gdMvtSubject { gdMvtSex sex; gdMvtAgeGroup age; double mass; doub
 #define GD_ANALYZE_MAX_SPEEDS ...
 typedef struct gdAnalyzeSettings { gdTrialSettings trial; gdMvtSubject subject; int n_speeds;
   double speeds[]; int n_strides; const char* grf_path; double body_mass_kg;
-  const char* map_path; int hs_impact; int threads; int events_from; ...; } gdAnalyzeSettings;
+  const char* map_path; int hs_impact; int threads; int events_from; int toe_offs; ...; } gdAnalyzeSettings;
 extern const gdAnalyzeSettings gd_analyze_default_settings;
 typedef struct gdAnalyzeSummary { int synthetic; int n_inputs; int n_gyro_inputs;
   int n_strides[2]; double knee_peak_torque; int n_kinetics; int n_clean_strides[2];

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests for src/app/analyze.c: the progress the main job reports. The outputs
- * themselves are checked by the CLI tests (tests/cli/analyze/). */
+/* tests for src/app/analyze.c: the progress the main job reports, and a bad
+ * toe-off choice refused. The outputs themselves are checked by the CLI tests
+ * (tests/cli/analyze/). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -84,6 +85,17 @@ static void test_progress_gyro_inputs(void) {
   /* each input's reading is reported inside its own share of the whole */
   GD_CHECK_MSG(p.in_slice[0] > 10 && p.in_slice[1] > 10, "reading reports %d / %d", p.in_slice[0],
                p.in_slice[1]);
+  /* a toe-off choice outside gdToeOffs: an argument error that names it, no results directory */
+  gdAnalyzeSettings bad = gd_analyze_default_settings;
+  bad.toe_offs = 9;
+  snprintf(out, sizeof out, "%s/an_bad_toe_offs", GD_TEST_TMPDIR);
+  GD_CHECK_EQ_INT(gd_analyze(&m, in, 1, out, &bad, NULL, err, sizeof err), GD_ERR_ARG);
+  GD_CHECK_MSG(strstr(err, "toe_offs 9") != NULL, "%s", err);
+  char sj[4200];
+  snprintf(sj, sizeof sj, "%s/summary.json", out);
+  FILE* f = fopen(sj, "r");
+  GD_CHECK(f == NULL);
+  if (f) fclose(f);
 }
 
 static void test_progress_synthetic(void) {

@@ -389,6 +389,29 @@ static void test_errors(void) {
   gd_gait_free(NULL);
 }
 
+/* the toe-off choices: their names, and the to_knee / to_foot each sets */
+static void test_toe_offs(void) {
+  static const char* const names[4] = {"auto", "shank", "knee", "foot"};
+  static const int knee[4] = {1, 0, 1, 0}, foot[4] = {1, 0, 0, 1};
+  for (int c = 0; c < 4; c++) {
+    gdGaitSettings s = gd_gait_default_settings;
+    s.to_knee = s.to_foot = 7;
+    GD_CHECK_EQ_INT(gd_gait_toe_offs_parse(names[c]), c);
+    GD_CHECK_EQ_INT(gd_gait_set_toe_offs(&s, c), GD_OK);
+    GD_CHECK(s.to_knee == knee[c] && s.to_foot == foot[c]);
+  }
+  GD_CHECK_EQ_INT(GD_TOE_OFFS_AUTO, 0); /* a zeroed gdAnalyzeSettings.toe_offs is the default */
+  gdGaitSettings d = gd_gait_default_settings, s = d;
+  GD_CHECK_EQ_INT(gd_gait_set_toe_offs(&s, GD_TOE_OFFS_AUTO), GD_OK);
+  GD_CHECK(s.to_knee == d.to_knee && s.to_foot == d.to_foot);
+  static const char* const bad[] = {"Auto", "valley", "", "knee ", NULL};
+  for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) GD_CHECK_EQ_INT(gd_gait_toe_offs_parse(bad[k]), -1);
+  GD_CHECK_EQ_INT(gd_gait_set_toe_offs(&s, -1), GD_ERR_ARG);
+  GD_CHECK_EQ_INT(gd_gait_set_toe_offs(&s, 4), GD_ERR_ARG);
+  GD_CHECK_EQ_INT(gd_gait_set_toe_offs(NULL, 0), GD_ERR_ARG);
+  GD_CHECK(s.to_knee == d.to_knee && s.to_foot == d.to_foot);
+}
+
 /* a recording just over the 2 s minimum at a rate whose ~20 Hz blocks drop
  * samples at the end (101 Hz: blocks of 5, 203 samples -> 40 blocks, 1.98 s)
  * is analysed, not refused as too short by the axis estimate (found by
@@ -424,6 +447,7 @@ int main(void) {
   run(0);
   run(1);
   test_errors();
+  test_toe_offs();
   test_two_seconds();
   GD_CHECK_EQ_INT(gdi_alloc_outstanding(), 0);
   return gd_test_result();

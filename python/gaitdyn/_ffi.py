@@ -77,6 +77,14 @@ def events_from_arg(events_from):
     return _EVENTS_FROM[events_from]
 
 
+def toe_offs_arg(toe_offs):
+    """A toe_offs= argument: "auto", "shank", "knee" or "foot", as a gdToeOffs (gyro/gait.h)."""
+    v = lib.gd_gait_toe_offs_parse(toe_offs.encode()) if isinstance(toe_offs, str) else -1
+    if v < 0:
+        raise ArgumentError(f"toe_offs: expected 'auto', 'shank', 'knee' or 'foot', got {toe_offs!r}")
+    return v
+
+
 def defaults(ctype, name):
     """A new ctype* holding a copy of the library's default-settings global
     `name` (copied as bytes: the struct may have members not declared here)."""

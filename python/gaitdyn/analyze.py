@@ -4,7 +4,7 @@ import json
 import os
 
 from ._ffi import (ArgumentError, check, defaults, errbuf, events_from_arg, ffi, lib, path_bytes, text,
-                   threads_arg)
+                   threads_arg, toe_offs_arg)
 from .model import Model
 
 _AGES = {"18-25": "GD_MVT_AGE_18_25", "55-65": "GD_MVT_AGE_55_65", "65+": "GD_MVT_AGE_65_PLUS"}
@@ -12,7 +12,7 @@ _AGES = {"18-25": "GD_MVT_AGE_18_25", "55-65": "GD_MVT_AGE_55_65", "65+": "GD_MV
 
 def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_group=None,
             cutoff_hz=None, grf=None, speeds=None, strides=None, map=None, hs_impact=False,
-            threads=None, events_from="shank"):
+            threads=None, events_from="shank", toe_offs="auto"):
     """Analyse input files into the results directory out_dir (gd_analyze;
     what `gaitdyn analyze INPUT... -o out_dir --no-report` writes:
     summary.json, timeseries.csv, cycle.csv, events.csv, strides.csv,
@@ -29,8 +29,10 @@ def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_g
     (MAP.json) through which every input is read as a gyroscope recording;
     hs_impact: heel strikes timed by the shank accelerometers' impact;
     threads: threads that parse a gyroscope CSV; events_from: "shank"
-    (default) or "foot", where a leg with both takes its events (as
-    `gaitdyn analyze --map, --hs-impact, --threads, --events-from`).
+    (default) or "foot", where a leg with both takes its events; toe_offs:
+    "auto" (default), "shank", "knee" or "foot", what times a leg's toe-offs
+    (as `gaitdyn analyze --map, --hs-impact, --threads, --events-from,
+    --toe-offs`).
 
     Returns a dict: the call's summary (synthetic, n_inputs, n_gyro_inputs,
     n_strides {left, right}, knee_peak_torque_Nm, n_kinetics,
@@ -72,6 +74,7 @@ def analyze(inputs, out_dir, model=None, mass=None, height=None, sex=None, age_g
     if threads is not None:
         s.threads = threads_arg(threads)
     s.events_from = events_from_arg(events_from)
+    s.toe_offs = toe_offs_arg(toe_offs)
     if model is None:
         model = Model.from_anthropometry(
             mass=75.0 if mass is None else mass, height=1.75 if height is None else height,

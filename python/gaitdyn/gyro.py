@@ -5,7 +5,7 @@ import os
 import numpy as np
 
 from ._ffi import (ArgumentError, check, defaults, errbuf, events_from_arg, ffi, lib, path_bytes, text,
-                   threads_arg)
+                   threads_arg, toe_offs_arg)
 
 _SIDES = {"left": 0, "right": 1}
 _SEGS = {"thigh": 0, "shank": 1, "foot": 2}
@@ -141,7 +141,7 @@ def _stride_lengths(res, rec, lengths):
 
 
 def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False, threads=None,
-         events_from="shank", height=None, thigh_length=None, shank_length=None):
+         events_from="shank", height=None, thigh_length=None, shank_length=None, toe_offs="auto"):
     """Gyroscope gait analysis (gd_gait_analyze): events, strides and
     temporal parameters, as `gaitdyn gyro`.
 
@@ -158,6 +158,10 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
     one (a day's recording in little memory, gd_gait_read_analyze_csv).
     events_from: a leg with both a shank and a foot sensor takes its events
     from the "shank" (default) or the "foot" (foot rules), as --events-from.
+    toe_offs: what times the toe-offs of a leg whose events come from its
+    shank, as --toe-offs: "auto" (default: the knee's flexion-rate peak with a
+    thigh, the foot's toe-off with a foot, their mean with both), "shank" (the
+    pre-swing valley), "knee" or "foot" (that marker where the sensor is).
     height (m), or thigh_length and shank_length (m): the segment lengths of the
     stride length from thigh and shank (as --height, --thigh-length,
     --shank-length); a leg with a 3-axis foot IMU and no thigh gets its stride
@@ -174,6 +178,7 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
     rec = None
     gs = defaults("gdGaitSettings", "gd_gait_default_settings")
     gs.events_from = events_from_arg(events_from)
+    check(lib.gd_gait_set_toe_offs(gs, toe_offs_arg(toe_offs)), None, "toe_offs")
     if isinstance(recording, dict):
         if map is not None or hs_impact:
             raise ArgumentError("map and hs_impact are for files (arrays are rates in rad/s)")

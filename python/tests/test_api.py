@@ -310,6 +310,31 @@ def test_gyro_events_from(data, cli, tmp_path):
             gaitdyn.gyro(rec, map=full, events_from=bad)
 
 
+def test_gyro_toe_offs(data, cli, tmp_path):
+    """toe_offs= picks what times the toe-offs, as `--toe-offs`: the events of
+    gyro() and analyze() equal the CLI's for each choice; the heel strikes do
+    not depend on it; other values raise ArgumentError."""
+    rec = need(data / "marpino-walking-young/20180518_1.csv")
+    full = MARPINO_MAP
+    auto = gaitdyn.gyro(rec, map=full, as_pandas=False)["events"]
+    for c in ("knee", "foot", "shank"):
+        cli("gyro", "--map", full, rec, "--toe-offs", c, "-o", tmp_path / "s.csv", "--events", tmp_path / "e.csv")
+        g = gaitdyn.gyro(rec, map=full, toe_offs=c, as_pandas=False)
+        _same_events(g, _events_of(tmp_path / "e.csv"))
+        hs = g["events"]["type"] != "TO"
+        assert g["events"][hs].tobytes() == auto[auto["type"] != "TO"].tobytes(), c
+        assert (g["events"]["time_s"][~hs] != auto["time_s"][auto["type"] == "TO"]).any(), c
+    cli("analyze", "-q", "--no-report", "--map", full, "--toe-offs", "foot", rec, "-o", tmp_path / "cli")
+    gaitdyn.analyze([rec], tmp_path / "py", map=full, toe_offs="foot")
+    for k in ("events.csv", "strides.csv"):
+        assert (tmp_path / "py" / k).read_bytes() == (tmp_path / "cli" / k).read_bytes(), k
+    for bad in ("valley", "Knee", 1, None):
+        with pytest.raises(gaitdyn.ArgumentError, match="toe_offs"):
+            gaitdyn.gyro(rec, map=full, toe_offs=bad)
+        with pytest.raises(gaitdyn.ArgumentError, match="toe_offs"):
+            gaitdyn.analyze([rec], tmp_path / "bad", map=full, toe_offs=bad)
+
+
 def test_gyro_stride_length(data, cli, tmp_path):
     """Stride length and velocity as `gaitdyn gyro` writes them (4 decimals): from
     thigh and shank with height=, and from the foot IMUs (zero-velocity updates)

@@ -40,6 +40,7 @@ const gdAnalyzeSettings gd_analyze_default_settings = {
     .hs_impact = 0,    /* heel strikes from the gyroscopes alone */
     .threads = 0,      /* CSV parsing threads: one per CPU */
     .events_from = 0,  /* a leg with a shank and a foot: events from the shank */
+    .toe_offs = 0,     /* toe-offs: the knee's with a thigh, the foot's with a foot, their mean with both */
 };
 /* --------------------------------------------------------- one leg */
 

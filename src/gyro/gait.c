@@ -22,6 +22,20 @@ const gdGaitSettings gd_gait_default_settings = {
     .events_from = GD_SHANK,
 };
 
+gdStatus gd_gait_set_toe_offs(gdGaitSettings* s, int choice) {
+  if (!s || choice < GD_TOE_OFFS_AUTO || choice > GD_TOE_OFFS_FOOT) return GD_ERR_ARG;
+  s->to_knee = choice == GD_TOE_OFFS_AUTO || choice == GD_TOE_OFFS_KNEE;
+  s->to_foot = choice == GD_TOE_OFFS_AUTO || choice == GD_TOE_OFFS_FOOT;
+  return GD_OK;
+}
+
+int gd_gait_toe_offs_parse(const char* name) {
+  static const char* const names[] = {"auto", "shank", "knee", "foot"};
+  for (int k = 0; name && k < 4; k++)
+    if (!strcmp(name, names[k])) return k;
+  return -1;
+}
+
 void gd_gait_free(gdGaitResult* r) {
   if (!r) return;
   for (int a = 0; a < 2; a++)

@@ -85,6 +85,8 @@ typedef struct gdAnalyzeSettings {
   int events_from;            /* a gyroscope recording's legs with both a shank and a foot sensor: events
                                  from the shank (0, default, or GD_SHANK) or the foot (GD_FOOT)
                                  (gdGaitSettings.events_from, gait.h) */
+  int toe_offs;               /* a gyroscope recording's toe-off markers: a gdToeOffs (gait.h; 0 =
+                                 GD_TOE_OFFS_AUTO, default); another value: GD_ERR_ARG */
 } gdAnalyzeSettings;
 
 /* trial defaults; young male 75 kg 1.75 m; speeds 0.8/1.2/1.6 m/s; 12 strides;

@@ -113,6 +113,21 @@ typedef struct gdGaitSettings {
 
 GD_API extern const gdGaitSettings gd_gait_default_settings;
 
+/* Which markers time the toe-offs of a leg whose events come from its shank (the choice behind
+ * `--toe-offs` and Python's toe_offs=): GD_TOE_OFFS_AUTO (0, the defaults) the knee's
+ * flexion-rate peak with a thigh, the foot's toe-off with a foot, their mean with both;
+ * GD_TOE_OFFS_SHANK the shank's pre-swing valley; GD_TOE_OFFS_KNEE the knee's marker where there is
+ * a thigh, else the valley; GD_TOE_OFFS_FOOT the foot's toe-off where there is a foot, else the
+ * valley. Legs whose events come from a foot keep the foot rules' toe-offs. */
+typedef enum gdToeOffs { GD_TOE_OFFS_AUTO = 0, GD_TOE_OFFS_SHANK, GD_TOE_OFFS_KNEE, GD_TOE_OFFS_FOOT } gdToeOffs;
+
+/* Sets s->to_knee and s->to_foot for `choice` (a gdToeOffs); GD_ERR_ARG (s NULL, another value:
+ * s unchanged). */
+GD_API gdStatus gd_gait_set_toe_offs(gdGaitSettings* s, int choice);
+
+/* The gdToeOffs named "auto", "shank", "knee" or "foot"; -1 for another name or NULL. */
+GD_API int gd_gait_toe_offs_parse(const char* name);
+
 /* Per-sensor result. */
 typedef struct gdGaitSensor {
   int present;             /* sensor measured */
