@@ -176,7 +176,7 @@ static int write_events(const char* path, const gdGaitResult* r) {
   return 0;
 }
 
-static void print_summary(const gdGaitResult* r, const gdGaitSettings* gs, const gdSpatial* sp, const char* sl_note) {
+static void print_summary(const gdGaitResult* r, const gdSpatial* sp, const char* sl_note) {
   printf("sensors:\n");
   for (int s = 0; s < 2; s++)
     for (int g = 0; g < GD_NSEG; g++) {
@@ -190,14 +190,9 @@ static void print_summary(const gdGaitResult* r, const gdGaitSettings* gs, const
     }
   for (int s = 0; s < 2; s++)
     if (r->event_segment[s] == GD_FOOT) printf("  %-5s events from the foot (foot rules)\n", side_name[s]);
-    else if (r->sensor[s][GD_FOOT].present) {
-      int knee = r->w[s][GD_THIGH] && gs->to_knee, foot = gs->to_foot; /* gait.h, refined_toe_offs */
-      printf("  %-5s events from the shank, not the foot; toe-offs %s\n", side_name[s],
-             knee && foot ? "the mean of the knee's and the foot's"
-             : knee       ? "the knee's"
-             : foot       ? "the foot's"
-                          : "the shank's valleys");
-    }
+    else if (r->sensor[s][GD_FOOT].present)
+      printf("  %-5s events from the shank, not the foot; toe-offs at %s\n", side_name[s],
+             gd_gait_toe_off_marker_str(r->toe_off_marker[s]));
   printf("strides: %zu (bouts %d, turn strides %zu, terminal strides %zu, still %.1f s)\n", r->nst, r->nbout,
          r->n_turn, r->n_terminal, r->still_s);
   if (sl_note) printf("stride length: %s\n", sl_note);
@@ -439,7 +434,7 @@ int gd_cmd_gyro(int argc, char** argv) {
   if (impact_legs)
     printf("heel strikes: refined by the shank accelerometer's impact (%s)\n",
            impact_legs == 3 ? "left and right" : side_name[impact_legs == 2]);
-  print_summary(&r, &gs, sp, sl_note);
+  print_summary(&r, sp, sl_note);
   rc = GD_EXIT_OK;
 
 done:

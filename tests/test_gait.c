@@ -245,6 +245,8 @@ static void test_foot(void) {
   GD_CHECK_EQ_INT(gd_gait_analyze(&r, &in, NULL), GD_OK);
   GD_CHECK_EQ_INT(r.event_segment[GD_RIGHT], GD_SHANK);
   GD_CHECK_EQ_INT(r.event_segment[GD_LEFT], GD_FOOT);
+  GD_CHECK_EQ_INT(r.toe_off_marker[GD_RIGHT], GD_TO_MARKER_KNEE_FOOT);
+  GD_CHECK_EQ_INT(r.toe_off_marker[GD_LEFT], GD_TO_MARKER_FOOT_RULES);
   gdGaitResult rs;
   gdGaitInput shank_only = in;
   shank_only.gyro[GD_RIGHT][GD_FOOT] = NULL, shank_only.naxes[GD_RIGHT][GD_FOOT] = 0;
@@ -260,6 +262,7 @@ static void test_foot(void) {
   gdGaitResult rf, rn;
   GD_CHECK_EQ_INT(gd_gait_analyze(&rf, &foot_only, NULL), GD_OK);
   GD_CHECK_EQ_INT(gd_gait_analyze(&rn, &in, &no_foot), GD_OK);
+  GD_CHECK(rn.toe_off_marker[GD_RIGHT] == GD_TO_MARKER_KNEE && rs.toe_off_marker[GD_RIGHT] == GD_TO_MARKER_KNEE);
   int same = 1, nto_r = 0, mean_to = 0;
   for (size_t i = 0, j = 0; i < r.nev || j < rs.nev;) {
     if (i < r.nev && r.ev[i].side != GD_RIGHT) { i++; continue; }
@@ -334,6 +337,10 @@ static void test_foot(void) {
   GD_CHECK_MSG(hs_same && nto >= 10 && from_foot >= nto - 1, "HS same %d, %d of %d toe-offs the foot's", hs_same,
                from_foot, nto);
   GD_CHECK(valleys && rv.nev == rso.nev);
+  GD_CHECK(rsf.toe_off_marker[GD_RIGHT] == GD_TO_MARKER_FOOT && rv.toe_off_marker[GD_RIGHT] == GD_TO_MARKER_VALLEY);
+  GD_CHECK(rso.toe_off_marker[GD_RIGHT] == GD_TO_MARKER_VALLEY && rfo.toe_off_marker[GD_RIGHT] == GD_TO_MARKER_FOOT_RULES);
+  GD_CHECK(!strcmp(gd_gait_toe_off_marker_str(GD_TO_MARKER_KNEE), "the knee's flexion-rate peak"));
+  GD_CHECK(!strcmp(gd_gait_toe_off_marker_str(-1), "?") && !strcmp(gd_gait_toe_off_marker_str(6), "?"));
   gd_gait_free(&rsf), gd_gait_free(&rfo), gd_gait_free(&rso), gd_gait_free(&rv);
   gdi_free(late);
   gdEvent e1 = {.time = 1.0, .index = 100, .type = GD_EVENT_TO, .side = GD_RIGHT};

@@ -172,7 +172,9 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
     step time and double support s/%, bout, flags, stride length m and
     velocity m/s, NaN where not computed) as numpy structured
     arrays, or pandas DataFrames when pandas is importable (as_pandas None)
-    or as_pandas=True; n_bouts, n_turns, still_s (s) and rate_hz (Hz)."""
+    or as_pandas=True; n_bouts, n_turns, still_s (s) and rate_hz (Hz); toe_offs:
+    per leg with events, what timed its toe-offs (as summary.json's
+    events.<side>.toe_offs)."""
     keep = []
     lengths = _segment_lengths(height, thigh_length, shank_length)
     rec = None
@@ -189,7 +191,9 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
         res, rec = _analyze_file(recording, rate, map, hs_impact, threads, gs)
     out = {"events": _events(res), "strides": _strides(res, _stride_lengths(res, rec, lengths)),
            "n_bouts": res.nbout,
-           "n_turns": res.n_turn, "still_s": res.still_s, "rate_hz": res.rate_hz}
+           "n_turns": res.n_turn, "still_s": res.still_s, "rate_hz": res.rate_hz,
+           "toe_offs": {side: text(lib.gd_gait_toe_off_marker_str(res.toe_off_marker[k]))
+                        for side, k in _SIDES.items() if res.event_segment[k]}}
     if as_pandas or as_pandas is None:
         try:
             import pandas as pd

@@ -316,7 +316,11 @@ def test_gyro_toe_offs(data, cli, tmp_path):
     not depend on it; other values raise ArgumentError."""
     rec = need(data / "marpino-walking-young/20180518_1.csv")
     full = MARPINO_MAP
-    auto = gaitdyn.gyro(rec, map=full, as_pandas=False)["events"]
+    marker = {"knee": "the knee's flexion-rate peak", "foot": "the foot's toe-off",
+              "shank": "the shank's pre-swing valley"}
+    a = gaitdyn.gyro(rec, map=full, as_pandas=False)
+    auto = a["events"]
+    assert a["toe_offs"]["left"] == "the mean of the knee's flexion-rate peak and the foot's toe-off"
     for c in ("knee", "foot", "shank"):
         cli("gyro", "--map", full, rec, "--toe-offs", c, "-o", tmp_path / "s.csv", "--events", tmp_path / "e.csv")
         g = gaitdyn.gyro(rec, map=full, toe_offs=c, as_pandas=False)
@@ -324,6 +328,8 @@ def test_gyro_toe_offs(data, cli, tmp_path):
         hs = g["events"]["type"] != "TO"
         assert g["events"][hs].tobytes() == auto[auto["type"] != "TO"].tobytes(), c
         assert (g["events"]["time_s"][~hs] != auto["time_s"][auto["type"] == "TO"]).any(), c
+        assert set(g["toe_offs"]) == {"left", "right"}
+        assert g["toe_offs"]["left"] == g["toe_offs"]["right"] == marker[c], c
     cli("analyze", "-q", "--no-report", "--map", full, "--toe-offs", "foot", rec, "-o", tmp_path / "cli")
     gaitdyn.analyze([rec], tmp_path / "py", map=full, toe_offs="foot")
     for k in ("events.csv", "strides.csv"):

@@ -72,6 +72,7 @@ gdStatus gdi_json_gait(cJSON* root, const gdGaitResult* r, const gdSpatial* sp, 
     cJSON* o = cJSON_AddObjectToObject(ev, gdi_side_name[side]);
     for (int t = 0; t < 3; t++) cJSON_AddNumberToObject(o, gd_events_type_str((gdEventType)t), c[t]);
     if (r->event_segment[side]) cJSON_AddStringToObject(o, "sensor", seg_name[r->event_segment[side]]);
+    if (r->toe_off_marker[side]) cJSON_AddStringToObject(o, "toe_offs", gd_gait_toe_off_marker_str(r->toe_off_marker[side]));
   }
   cJSON_AddNumberToObject(root, "strides", (double)r->nst);
   cJSON_AddNumberToObject(root, "bouts", r->nbout);

@@ -29,6 +29,13 @@ gdStatus gd_gait_set_toe_offs(gdGaitSettings* s, int choice) {
   return GD_OK;
 }
 
+const char* gd_gait_toe_off_marker_str(int marker) {
+  static const char* const names[] = {"none", "the shank's pre-swing valley", "the knee's flexion-rate peak",
+                                      "the foot's toe-off", "the mean of the knee's flexion-rate peak and the foot's toe-off",
+                                      "the foot rules' pre-swing valley"};
+  return marker >= 0 && marker <= GD_TO_MARKER_FOOT_RULES ? names[marker] : "?";
+}
+
 int gd_gait_toe_offs_parse(const char* name) {
   static const char* const names[] = {"auto", "shank", "knee", "foot"};
   for (int k = 0; name && k < 4; k++)
@@ -391,6 +398,10 @@ static gdStatus refined_toe_offs(gdGaitResult* r, gdEvent* ev_legs, const size_t
     gdEvent* ev = ev_legs + leg0[side];
     size_t ne = leg1[side] - leg0[side];
     int knee = r->w[side][GD_THIGH] && s->to_knee, foot = r->w[side][GD_FOOT] && s->to_foot;
+    r->toe_off_marker[side] = knee && foot ? GD_TO_MARKER_KNEE_FOOT
+                              : knee       ? GD_TO_MARKER_KNEE
+                              : foot       ? GD_TO_MARKER_FOOT
+                                           : GD_TO_MARKER_VALLEY;
     if (knee)
       GD_TRY(gd_events_refine_to_knee(ev, ne, side, r->w[side][GD_SHANK], r->w[side][GD_THIGH], r->n, r->t0,
                                       r->rate_hz, es, NULL));
@@ -519,6 +530,7 @@ gdStatus gdi_gait_analyze_src(gdGaitResult* r, const gdGaitInput* in, const gdiG
     int th = q.has[side][GD_THIGH], sh = q.has[side][GD_SHANK], ft = q.has[side][GD_FOOT];
     int eseg = event_segment(&q, side);
     r->event_segment[side] = eseg < 0 ? 0 : eseg;
+    r->toe_off_marker[side] = eseg < 0 ? GD_TO_MARKER_NONE : eseg == GD_FOOT ? GD_TO_MARKER_FOOT_RULES : GD_TO_MARKER_VALLEY;
     if (!sh) th = 0; /* a thigh without its shank gives nothing (its sign needs the shank) */
     r->sensor[side][GD_SHANK].present = sh, r->sensor[side][GD_THIGH].present = th;
     r->sensor[side][GD_FOOT].present = ft;

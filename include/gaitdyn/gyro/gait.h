@@ -128,6 +128,21 @@ GD_API gdStatus gd_gait_set_toe_offs(gdGaitSettings* s, int choice);
 /* The gdToeOffs named "auto", "shank", "knee" or "foot"; -1 for another name or NULL. */
 GD_API int gd_gait_toe_offs_parse(const char* name);
 
+/* The marker that times a leg's toe-offs (gdGaitResult.toe_off_marker): the rule applied; a
+ * toe-off whose marker is not found (no knee peak before mid-swing, no foot toe-off within
+ * GD_TO_FOOT_WINDOW_S) keeps the one before it in this list. */
+typedef enum gdToeOffMarker {
+  GD_TO_MARKER_NONE = 0,  /* no events on the leg */
+  GD_TO_MARKER_VALLEY,    /* the shank's pre-swing valley (the shank detector's toe-off) */
+  GD_TO_MARKER_KNEE,      /* the knee's flexion-rate peak (gd_events_refine_to_knee) */
+  GD_TO_MARKER_FOOT,      /* the foot's toe-off (gd_events_refine_to_foot) */
+  GD_TO_MARKER_KNEE_FOOT, /* the mean of the knee's and the foot's (gd_events_fuse_to_foot, weight 0.5) */
+  GD_TO_MARKER_FOOT_RULES /* events from the foot: the foot rules' pre-swing valley */
+} gdToeOffMarker;
+
+/* Static description of a gdToeOffMarker ("?" if out of range). */
+GD_API const char* gd_gait_toe_off_marker_str(int marker);
+
 /* Per-sensor result. */
 typedef struct gdGaitSensor {
   int present;             /* sensor measured */
@@ -146,6 +161,7 @@ typedef struct gdGaitResult {
   double* w[2][GD_NSEG];      /* sagittal bias-free rate, rad/s [n], NULL when absent */
   int event_segment[2];       /* [side]: GD_FOOT or GD_SHANK, the sensor the leg's events come
                                  from; 0 (GD_THIGH, never an event sensor): no events on it */
+  int toe_off_marker[2];      /* [side]: a gdToeOffMarker, what timed the leg's toe-offs */
   size_t n;
   double t0, rate_hz;
   gdEvent* ev;                /* all events, both legs, time order */

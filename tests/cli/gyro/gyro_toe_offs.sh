@@ -4,7 +4,7 @@
 # and mid-swings; auto (the default) is the mean of the knee's and the foot's toe-offs, so each
 # lies halfway between the knee-only and foot-only ones; knee gives the toe-offs of the map
 # without its feet, shank those of that map with --toe-offs shank (the pre-swing valleys);
-# gaitdyn analyze --toe-offs gives gaitdyn gyro's events.
+# summary.json names the marker per leg; gaitdyn analyze --toe-offs gives gaitdyn gyro's events.
 . "$SRCDIR/tests/cli/lib/marpino_shank.inc" # F, M, L, shank.json (exit 77 without the data)
 set -e
 for c in auto knee foot shank; do
@@ -12,6 +12,8 @@ for c in auto knee foot shank; do
 done
 "$GAITDYN" gyro -q --map "$M" "$F" -o default.csv --events default.ev > /dev/null 2>&1
 cmp -s default.ev auto.ev && echo "auto is the default"
+"$GAITDYN" gyro -q --toe-offs knee --map "$M" "$F" -o k.csv --json k.json > /dev/null 2>&1
+tr -d '\t\n' < k.json | grep -o '"toe_offs":"[^"]*"' | uniq -c | sed 's/^ *//' # summary.json, per leg
 grep "toe-offs" auto.txt knee.txt foot.txt shank.txt | sed 's/^\([a-z]*\)\.txt:/\1:/'
 for c in knee foot shank; do
   cmp -s <(grep -v ',TO$' auto.ev) <(grep -v ',TO$' $c.ev) && echo "$c: heel strikes and mid-swings as auto"
