@@ -146,6 +146,7 @@ static void check_same(const gdGaitResult* a, const gdGaitResult* b) {
   GD_FUZZ_REQUIRE(a->n == b->n && a->nev == b->nev && a->nst == b->nst && a->nbout == b->nbout);
   GD_FUZZ_REQUIRE(a->n_turn == b->n_turn && a->still_s == b->still_s);
   GD_FUZZ_REQUIRE(a->event_segment[0] == b->event_segment[0] && a->event_segment[1] == b->event_segment[1]);
+  GD_FUZZ_REQUIRE(a->toe_off_marker[0] == b->toe_off_marker[0] && a->toe_off_marker[1] == b->toe_off_marker[1]);
   for (int s = 0; s < 2; s++)
     for (int g = 0; g < GD_NSEG; g++) {
       const gdGaitSensor *x = &a->sensor[s][g], *y = &b->sensor[s][g];
@@ -194,6 +195,15 @@ static void check_result(const gdGaitResult* r, const FuzzRec* f) {
     int first = f->events_from == GD_FOOT ? ft : sh;
     int want = !leg ? 0 : first ? f->events_from : f->events_from == GD_FOOT ? GD_SHANK : GD_FOOT;
     GD_FUZZ_REQUIRE(r->event_segment[s] == want);
+    /* what timed the toe-offs (the defaults: the knee with a thigh, the foot with a foot, both averaged) */
+    int th = r->w[s][GD_THIGH] != NULL, fw = r->w[s][GD_FOOT] != NULL;
+    int tom = !want ? GD_TO_MARKER_NONE
+              : want == GD_FOOT ? GD_TO_MARKER_FOOT_RULES
+              : th && fw ? GD_TO_MARKER_KNEE_FOOT
+              : th ? GD_TO_MARKER_KNEE
+              : fw ? GD_TO_MARKER_FOOT
+                   : GD_TO_MARKER_VALLEY;
+    GD_FUZZ_REQUIRE(r->toe_off_marker[s] == tom);
     for (int g = 0; g < GD_NSEG; g++) {
       const gdGaitSensor* G = &r->sensor[s][g];
       int here = in->gyro[s][g] != NULL && leg && (g != GD_THIGH || in->gyro[s][GD_SHANK]);
