@@ -788,6 +788,8 @@ static const char* const result_keys[][2] = {
     {"trial.strides", "complete strides"},
     {"events.left.sensor", "left leg, the gyroscope its events come from"},
     {"events.right.sensor", "right leg, the gyroscope its events come from"},
+    {"events.left.toe_offs", "left leg, what times its toe-offs"},
+    {"events.right.toe_offs", "right leg, what times its toe-offs"},
     {"trial.stride_time_s", "stride time (s)"},
     {"trial.cadence_steps_min", "cadence (steps/min)"},
     {"trial.stride_length_m", "stride length (m)"},
