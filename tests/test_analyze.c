@@ -1,10 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* tests for src/app/analyze.c: the progress the main job reports, and a bad
- * toe-off choice refused. The outputs themselves are checked by the CLI tests
- * (tests/cli/analyze/). */
+/* tests for src/app/analyze.c: the progress the main job reports, and bad
+ * toe-off and events-from choices refused before anything is written. The
+ * outputs themselves are checked by the CLI tests (tests/cli/analyze/). */
+#define _POSIX_C_SOURCE 200809L /* stat */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "gaitdyn/app/analyze.h"
 #include "gaitdyn/core/model.h"
@@ -85,17 +87,19 @@ static void test_progress_gyro_inputs(void) {
   /* each input's reading is reported inside its own share of the whole */
   GD_CHECK_MSG(p.in_slice[0] > 10 && p.in_slice[1] > 10, "reading reports %d / %d", p.in_slice[0],
                p.in_slice[1]);
-  /* a toe-off choice outside gdToeOffs: an argument error that names it, no results directory */
-  gdAnalyzeSettings bad = gd_analyze_default_settings;
-  bad.toe_offs = 9;
-  snprintf(out, sizeof out, "%s/an_bad_toe_offs", GD_TEST_TMPDIR);
-  GD_CHECK_EQ_INT(gd_analyze(&m, in, 1, out, &bad, NULL, err, sizeof err), GD_ERR_ARG);
-  GD_CHECK_MSG(strstr(err, "toe_offs 9") != NULL, "%s", err);
-  char sj[4200];
-  snprintf(sj, sizeof sj, "%s/summary.json", out);
-  FILE* f = fopen(sj, "r");
-  GD_CHECK(f == NULL);
-  if (f) fclose(f);
+  /* a toe-off or events-from choice out of range: an argument error that names it, before the
+   * results directory of the two inputs is made */
+  for (int k = 0; k < 2; k++) {
+    gdAnalyzeSettings bad = gd_analyze_default_settings;
+    if (k) bad.events_from = 5;
+    else bad.toe_offs = 9;
+    snprintf(out, sizeof out, "%s/an_bad_choice_%d", GD_TEST_TMPDIR, k);
+    remove(out); /* an empty one left by an earlier run */
+    GD_CHECK_EQ_INT(gd_analyze(&m, in, 2, out, &bad, NULL, err, sizeof err), GD_ERR_ARG);
+    GD_CHECK_MSG(strstr(err, k ? "events_from 5" : "toe_offs 9") != NULL, "%s", err);
+    struct stat sb;
+    GD_CHECK_MSG(stat(out, &sb) != 0, "%s was made", out);
+  }
 }
 
 static void test_progress_synthetic(void) {

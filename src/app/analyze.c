@@ -548,6 +548,12 @@ gdStatus gd_analyze(const gdModel* m, const char* const* inputs, size_t ninputs,
                     const gdAnalyzeSettings* s, gdAnalyzeSummary* summary, char* err, size_t err_sz) {
   GD_RETURN_IF(!m || !outdir || (ninputs && !inputs), GD_ERR_ARG, err, err_sz, "analyze: no model or output directory");
   if (!s) s = &gd_analyze_default_settings;
+  /* the gyroscope settings are checked before anything is written (several inputs: the results
+   * directory), not when the first gyroscope recording comes */
+  GD_RETURN_IF(s->toe_offs < GD_TOE_OFFS_AUTO || s->toe_offs > GD_TOE_OFFS_FOOT, GD_ERR_ARG, err, err_sz,
+               "analyze: toe_offs %d: expected a gdToeOffs (0-3)", s->toe_offs);
+  GD_RETURN_IF(s->events_from != 0 && s->events_from != GD_SHANK && s->events_from != GD_FOOT, GD_ERR_ARG, err,
+               err_sz, "analyze: events_from %d: expected 0, GD_SHANK or GD_FOOT", s->events_from);
   gdAnalyzeSummary local;
   gdAnalyzeSummary* sum = summary ? summary : &local;
   memset(sum, 0, sizeof *sum);

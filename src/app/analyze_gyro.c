@@ -312,8 +312,7 @@ gdStatus gdi_gyro_run_file(const gdModel* m, const char* path, const char* dir, 
   }
   gdGaitSettings gs = gd_gait_default_settings;
   if (q->s->events_from) gs.events_from = q->s->events_from;
-  if (gd_gait_set_toe_offs(&gs, q->s->toe_offs) != GD_OK)
-    return gdi_errf(err, err_sz, GD_ERR_ARG, "toe_offs %d: expected a gdToeOffs (0-3)", q->s->toe_offs);
+  GD_TRY(gd_gait_set_toe_offs(&gs, q->s->toe_offs)); /* checked by gd_analyze */
   /* a plain CSV without hs_impact: read and analysed in one (a long one in little memory, gait_read.h) */
   int together = !q->s->map_path && !q->s->hs_impact && gd_io_format_from_path(path) != GD_FORMAT_MOT, analysed = 0;
   gdStatus st = together ? gd_gait_read_analyze_csv(&r, &rec, path, NULL, &ro, &gs, &analysed, err, err_sz)

@@ -38,7 +38,7 @@ const char* gd_gait_toe_off_marker_str(int marker) {
 
 int gd_gait_toe_offs_parse(const char* name) {
   static const char* const names[] = {"auto", "shank", "knee", "foot"};
-  for (int k = 0; name && k < 4; k++)
+  for (int k = 0; name && k < (int)(sizeof names / sizeof names[0]); k++)
     if (!strcmp(name, names[k])) return k;
   return -1;
 }
