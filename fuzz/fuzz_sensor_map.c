@@ -3,7 +3,8 @@
  * and its segment check (gd_gait_map_segment). A refused map leaves a message
  * and an empty map; an accepted one has 1..GD_MAP_MAX_SENSORS sensors, each
  * with a gyroscope column and finite positive factors, NUL-terminated names,
- * a time factor of s, ms or us, 1-8 header rows, and parses the same twice. */
+ * a time factor of s, ms or us, 1-8 header rows, at most GD_MAP_MAX_CLOCKS
+ * time columns, all named and different, and parses the same twice. */
 #include <math.h>
 #include <string.h>
 
@@ -25,6 +26,11 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   GD_FUZZ_REQUIRE(m.header_rows >= 1 && m.header_rows <= 8 && terminated(m.time));
   GD_FUZZ_REQUIRE(m.time_to_s == 1.0 || m.time_to_s == 1e-3 || m.time_to_s == 1e-6);
   GD_FUZZ_REQUIRE(m.rate_hz == 0.0 || (isfinite(m.rate_hz) && m.rate_hz > 0));
+  GD_FUZZ_REQUIRE(m.ntime_alt < GD_MAP_MAX_CLOCKS && (m.ntime_alt == 0 || m.time[0] != '\0'));
+  for (size_t k = 0; k < m.ntime_alt; k++) {
+    GD_FUZZ_REQUIRE(terminated(m.time_alt[k]) && m.time_alt[k][0] != '\0' && strcmp(m.time_alt[k], m.time) != 0);
+    for (size_t j = 0; j < k; j++) GD_FUZZ_REQUIRE(strcmp(m.time_alt[k], m.time_alt[j]) != 0);
+  }
   for (size_t k = 0; k < m.nsensors; k++) {
     const gdSensorMapEntry* e = &m.sensor[k];
     GD_FUZZ_REQUIRE(terminated(e->sensor));

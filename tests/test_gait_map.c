@@ -33,6 +33,12 @@ static void test_parse(void) {
   GD_CHECK(!strcmp(m.sensor[0].gyr[2], "gz") && !m.sensor[0].gyr[1][0]);
   GD_CHECK_NEAR(m.sensor[0].gyr_to_rad_s, 0.01 * GD_PI / 180.0, 1e-18);
   GD_CHECK_NEAR(m.sensor[0].acc_to_m_s2, 1e-4 * 9.80665, 1e-15);
+  GD_CHECK_EQ_INT(m.ntime_alt, 0);
+  /* several clocks: the first is the time column, the others in order */
+  const char* clocks = "{\"time\": {\"column\": [\"T2\", \"T3\", \"T1\"], \"unit\": \"ms\"}, \"sensors\": "
+                       "{\"left_shank\": {\"gyr\": [\"gx\"], \"gyr_unit\": \"dps\"}}}";
+  GD_CHECK(parse(clocks, &m, err, sizeof err) == GD_OK);
+  GD_CHECK(!strcmp(m.time, "T2") && m.ntime_alt == 2 && !strcmp(m.time_alt[0], "T3") && !strcmp(m.time_alt[1], "T1"));
   struct {
     const char* js;
     const char* msg;
@@ -47,6 +53,12 @@ static void test_parse(void) {
       {"{\"sensors\": {\"left_shank\": {\"gyr\": [\"a\"], \"gyr_unit\": \"dps\"}}, \"time\": {\"column\": \"t\"}}",
        "time: needs both column and unit"},
       {"{\"sensors\": \n {\"left_shank\": [}", "m.json:2: not valid JSON"},
+      {"{\"time\": {\"column\": [], \"unit\": \"s\"}}", "time.column: expected a column name or an array of 1-8"},
+      {"{\"time\": {\"column\": [\"a\",\"b\",\"c\",\"d\",\"e\",\"f\",\"g\",\"h\",\"i\"], \"unit\": \"s\"}}",
+       "array of 1-8 names"},
+      {"{\"time\": {\"column\": [\"a\", \"b\", \"a\"], \"unit\": \"s\"}}", "time.column: 'a' is given twice"},
+      {"{\"time\": {\"column\": [\"a\", 3], \"unit\": \"s\"}}", "time.column: expected a string"},
+      {"{\"time\": {\"column\": [\"a\", \"\"], \"unit\": \"s\"}}", "time.column: name 2 is empty"},
   };
   for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
     err[0] = '\0';
@@ -110,6 +122,50 @@ static void test_repeats(void) {
   GD_CHECK(worst < 1e-9);
   GD_CHECK(worst_r < 1e-6);
   gd_gait_recording_free(&rec);
+  /* a sensor that stops sending: rows 101-130 repeat row 100, 0.3 s, more than a gap that is filled */
+  len = (size_t)snprintf(csv, sizeof csv, "  Tm,  gx,  gy,  gz, rx, ry, rz\n");
+  for (size_t i = 0; i < n; i++) {
+    size_t j = i > 100 && i <= 130 ? 100 : i & ~(size_t)1;
+    double tj = (double)j / 100.0, ti = (double)i / 100.0;
+    len += (size_t)snprintf(csv + len, sizeof csv - len, "%zu,%.0f,%.0f,%.0f,%.6f,%.6f,%.6f\n", 1000000 + 10 * i,
+                            10000.0 * sin(2 * GD_PI * tj), 500.0 * cos(2 * GD_PI * tj), 30.0 + tj,
+                            sin(2 * GD_PI * ti), 0.1, 0.2 * cos(ti));
+  }
+  const char* fp = write_file("map_frozen.csv", csv);
+  GD_CHECK_MSG(gd_gait_read_csv_map(&rec, fp, &m, NULL, err, sizeof err) == GD_ERR_NODATA &&
+                   strstr(err, "map_frozen.csv:103: map sensors.left_shank: every channel repeats the row before on "
+                               "30 rows from here") &&
+                   strstr(err, "longer than the 0.1 s that are interpolated"),
+               "%s", err);
+  /* the same with gaps of up to 0.5 s filled: 300 - 15 + 30 - 1 repeats (row 131 no longer repeats 130) */
+  gdGaitReadOptions ro = gd_gait_read_default_options;
+  ro.max_gap_s = 0.5;
+  st = gd_gait_read_csv_map(&rec, fp, &m, &ro, err, sizeof err);
+  GD_CHECK_MSG(st == GD_OK && strstr(rec.note, "left_shank: 314 of 600 samples repeat"), "%s / %s", err, rec.note);
+  if (st == GD_OK) gd_gait_recording_free(&rec);
+  /* a sensor that was not recording (every row the same) is left out; with none left, no data */
+  len = (size_t)snprintf(csv, sizeof csv, "  Tm,  gx,  gy,  gz, rx, ry, rz\n");
+  for (size_t i = 0; i < n; i++)
+    len += (size_t)snprintf(csv + len, sizeof csv - len, "%zu,%.0f,%.0f,%.0f,0,0.1,0\n", 1000000 + 10 * i,
+                            10000.0 * sin(2 * GD_PI * (double)i / 100.0), 500.0, 30.0);
+  const char* dp = write_file("map_dead.csv", csv);
+  st = gd_gait_read_csv_map(&rec, dp, &m, NULL, err, sizeof err);
+  GD_CHECK_MSG(st == GD_OK && strstr(rec.note, "shank_r: no data (each of its 600 rows the same: a sensor not "
+                                               "recording): left out"),
+               "%s", st == GD_OK ? rec.note : err);
+  if (st == GD_OK) {
+    GD_CHECK(rec.in.gyro[1][GD_SHANK] == NULL && rec.in.naxes[1][GD_SHANK] == 0 && rec.in.naxes[0][GD_SHANK] == 3);
+    GD_CHECK_NEAR(rec.in.gyro[0][GD_SHANK][3 * 25], 100.0 * GD_PI / 180.0, 1e-9);
+    gd_gait_recording_free(&rec);
+  }
+  len = (size_t)snprintf(csv, sizeof csv, "  Tm,  gx,  gy,  gz, rx, ry, rz\n");
+  for (size_t i = 0; i < n; i++)
+    len += (size_t)snprintf(csv + len, sizeof csv - len, "%zu,1,2,3,0,0.1,0\n", 1000000 + 10 * i);
+  dp = write_file("map_dead2.csv", csv);
+  GD_CHECK_MSG(gd_gait_read_csv_map(&rec, dp, &m, NULL, err, sizeof err) == GD_ERR_NODATA &&
+                   strstr(err, "map_dead2.csv: no shank or foot gyroscope of the map has data (left_shank, "
+                               "shank_r: each of the 600 rows the same)"),
+               "%s", err);
   /* a map column the file does not have */
   m.sensor[1].gyr[2][0] = 'q';
   GD_CHECK(gd_gait_read_csv_map(&rec, p, &m, NULL, err, sizeof err) == GD_ERR_FORMAT &&
@@ -118,6 +174,81 @@ static void test_repeats(void) {
   const char* bp =
       write_file("map_pelvis.json", "{\"sensors\": {\"pelvis\": {\"gyr\": [\"a\"], \"gyr_unit\": \"dps\"}}}");
   GD_CHECK(gd_gait_map_read(bp, &m, err, sizeof err) == GD_ERR_FORMAT && strstr(err, "sensors.pelvis: not a leg"));
+}
+
+/* a recording with three time columns of one clock: Ta repeats its stamps in
+ * pairs with its sensor's samples (50 Hz in 100 Hz rows, as a Marpino IMU at
+ * half rate writes them), Tb increases, Tc repeats one stamp on row 300 */
+static const char* clock_csv(void) {
+  static char csv[200000];
+  size_t len = (size_t)snprintf(csv, sizeof csv, "Ta,gx,gy,gz,Tb,rx,ry,rz,Tc\n");
+  for (size_t i = 0; i < 600; i++) {
+    size_t j = i & ~(size_t)1;
+    double tj = (double)j / 100.0, ti = (double)i / 100.0;
+    len += (size_t)snprintf(csv + len, sizeof csv - len, "%zu,%.0f,%.0f,%.0f,%zu,%.0f,%.0f,%.0f,%zu\n", 5000 + 10 * j,
+                            20000.0 * sin(2 * GD_PI * tj), 100.0 * tj, -300.0, 5000 + 10 * i,
+                            -20000.0 * sin(2 * GD_PI * ti + 1.0), 50.0, 200.0 * cos(ti),
+                            5000 + 10 * (i == 300 ? i - 1 : i));
+  }
+  return write_file("map_clock.csv", csv);
+}
+
+/* the map of clock_csv's two shanks with "column": clocks */
+static void clock_map(const char* clocks, gdSensorMap* m) {
+  char text[1024], err[256] = "";
+  snprintf(text, sizeof text,
+           "{\"time\": {\"column\": %s, \"unit\": \"ms\"}, \"sensors\": {"
+           "\"left_shank\": {\"gyr\": [\"gx\", \"gy\", \"gz\"], \"gyr_unit\": \"dps\", \"gyr_scale\": 0.01},"
+           "\"right_shank\": {\"gyr\": [\"rx\", \"ry\", \"rz\"], \"gyr_unit\": \"dps\", \"gyr_scale\": 0.01}}}",
+           clocks);
+  GD_CHECK_MSG(parse(text, m, err, sizeof err) == GD_OK, "%s", err);
+}
+
+/* read p through a map of clocks: its status, and the error's text in err */
+static gdStatus read_clocks(const char* p, const char* clocks, gdGaitRecording* rec, char* err, size_t err_sz) {
+  gdSensorMap m;
+  clock_map(clocks, &m);
+  return gd_gait_read_csv_map(rec, p, &m, NULL, err, err_sz);
+}
+
+static void test_clocks(void) {
+  char p[4096], err[512] = "";
+  snprintf(p, sizeof p, "%s", clock_csv());
+  gdGaitRecording a, b;
+  /* the first clock alone: refused, naming its line and column */
+  GD_CHECK(read_clocks(p, "\"Ta\"", &a, err, sizeof err) == GD_ERR_FORMAT && strstr(err, "map_clock.csv:3:1 'Ta'") &&
+           strstr(err, "repeated"));
+  /* with a second one: read on it, the same recording bit for bit as with the second alone */
+  gdStatus sa = read_clocks(p, "[\"Ta\", \"Tb\"]", &a, err, sizeof err);
+  GD_CHECK_MSG(sa == GD_OK, "%s", err);
+  gdStatus sb = read_clocks(p, "\"Tb\"", &b, err, sizeof err);
+  GD_CHECK_MSG(sb == GD_OK, "%s", err);
+  if (sa != GD_OK || sb != GD_OK) return;
+  GD_CHECK_MSG(strstr(a.note, "time from 'Tb': the map's first clock, 'Ta', does not increase at line 3") &&
+                   strstr(a.note, "left_shank: 300 of 600 samples repeat") && !strstr(b.note, "time from"),
+               "note '%s'", a.note);
+  GD_CHECK(a.in.n == 600 && a.in.n == b.in.n && a.in.rate_hz == b.in.rate_hz && a.in.t0 == b.in.t0);
+  GD_CHECK(fabs(a.in.t0 - 5.0) < 1e-12);
+  int same = 1;
+  for (int s = 0; s < 2; s++)
+    for (size_t i = 0; i < 3 * a.in.n; i++) same &= a.in.gyro[s][GD_SHANK][i] == b.in.gyro[s][GD_SHANK][i];
+  GD_CHECK(same);
+  gd_gait_recording_free(&a);
+  gd_gait_recording_free(&b);
+  /* the first of the others that increases, the line where the first clock stops */
+  sa = read_clocks(p, "[\"Tc\", \"Ta\", \"Tb\"]", &a, err, sizeof err);
+  GD_CHECK_MSG(sa == GD_OK &&
+                   strstr(a.note, "time from 'Tb': the map's first clock, 'Tc', does not increase at line 302"),
+               "%s / '%s'", err, sa == GD_OK ? a.note : "");
+  if (sa == GD_OK) gd_gait_recording_free(&a);
+  /* none increases: the first one's error */
+  GD_CHECK(read_clocks(p, "[\"Ta\", \"Tc\"]", &a, err, sizeof err) == GD_ERR_FORMAT &&
+           strstr(err, "map_clock.csv:3:1 'Ta'"));
+  /* a clock that is a sensor's column, or not in the file */
+  GD_CHECK(read_clocks(p, "[\"Ta\", \" gy\"]", &a, err, sizeof err) == GD_ERR_FORMAT &&
+           strstr(err, "map time column ' gy' is also a sensor's gyr column"));
+  GD_CHECK(read_clocks(p, "[\"Ta\", \"Td\"]", &a, err, sizeof err) == GD_ERR_FORMAT &&
+           strstr(err, "map time column 'Td' is not in the file"));
 }
 
 /* gaitmap's imu_sample.csv (sensor row + axis row, deg/s, no time column) through examples/maps/gaitmap.json:
@@ -153,6 +284,7 @@ static void test_gaitmap(void) {
 int main(void) {
   test_parse();
   test_repeats();
+  test_clocks();
   test_gaitmap();
   return gd_test_result();
 }

@@ -809,20 +809,31 @@ static gdStatus find_map_columns(const gdTable* t, const char* path, const gdSen
 
 /* a sensor's rows that repeat the previous row on every one of its channels
  * (2 or more; ch[c][stride * i]) become NaN, to be interpolated between its
- * own samples; the note says how many */
-static void mark_repeats(double* const* ch, size_t nch, size_t stride, size_t n, const char* sensor, double rate,
-                         char* note, size_t note_sz) {
-  size_t rep = 0;
-  if (nch < 2) return;
+ * own samples; the note says how many. More repeats in a row than maxgap
+ * (a sensor that stopped sending) is an error naming the first of them
+ * (its line when t holds the rows). */
+static gdStatus mark_repeats(double* const* ch, size_t nch, size_t stride, size_t n, const char* sensor, double rate,
+                             size_t maxgap, double max_gap_s, const gdTable* t, const char* path, char* note,
+                             size_t note_sz, char* err, size_t err_sz) {
+  size_t rep = 0, run = 0, longest = 0, first = 0;
+  if (nch < 2) return GD_OK;
   /* from the last row back, so a run of repeats compares with the sample itself */
   for (size_t i = n - 1; i > 0; i--) {
     int same = 1;
     for (size_t c = 0; c < nch && same; c++) same = ch[c][stride * i] == ch[c][stride * (i - 1)];
+    run = same ? run + 1 : 0;
+    if (run > longest) longest = run, first = i;
     if (!same) continue;
     for (size_t c = 0; c < nch; c++) ch[c][stride * i] = NAN;
     rep++;
   }
+  GD_RETURN_IF(longest > maxgap, GD_ERR_NODATA, err, err_sz,
+               "%s:%ld: map sensors.%s: every channel repeats the row before on %zu rows from here (a sensor that "
+               "stopped sending?), longer than the %.1f s that are interpolated; a map without the sensor reads the "
+               "others",
+               path, row_line(t, first), sensor, longest, max_gap_s);
   gdi_gait_repeats_note(note, note_sz, sensor, rep, n, rate);
+  return GD_OK;
 }
 
 void gdi_gait_repeats_note(char* note, size_t note_sz, const char* sensor, size_t rep, size_t n, double rate) {
@@ -853,35 +864,106 @@ gdStatus gdi_gait_csv_columns(const gdTable* t, const char* path, const gdSensor
   }
   GD_TRY(find_map_columns(t, path, map, gc, ng, have, err, err_sz));
   *tc = -1;
-  if (map->time[0]) {
-    *tc = map_column(t, map->time);
-    GD_RETURN_IF(*tc < 0, GD_ERR_FORMAT, err, err_sz, "%s:1: map time column '%s' is not in the file", path,
-                 map->time);
+  for (size_t k = 0; map->time[0] && k <= map->ntime_alt; k++) {
+    const char* nm = k ? map->time_alt[k - 1] : map->time;
+    long c = map_column(t, nm);
+    GD_RETURN_IF(c < 0, GD_ERR_FORMAT, err, err_sz, "%s:1: map time column '%s' is not in the file", path, nm);
+    for (size_t j = 0; j < *ng; j++)
+      GD_RETURN_IF(gc[j].col == (size_t)c, GD_ERR_FORMAT, err, err_sz,
+                   "%s:1: map time column '%s' is also a sensor's %s column", path, nm, gc[j].acc ? "acc" : "gyr");
+    if (!k) *tc = c;
   }
   return GD_OK;
 }
 
+/* the map's clock when its first time column (*tc, values *tv, scaled to s)
+ * does not increase strictly: the first of its other time columns that does,
+ * scaled in place, and the note says so; else the first one's error. Only
+ * when t holds the rows (the one-pass reader leaves such a file to the table
+ * reader, which comes here with every column). */
+static gdStatus map_clock(gdGaitRecording* rec, const gdTable* t, long* tc, double** tv, const gdSensorMap* map,
+                          size_t n, char* err, size_t err_sz) {
+  gdStatus st = check_time(t, *tv, (size_t)*tc, n, err, err_sz);
+  if (st == GD_OK || t->nrows != n) return st;
+  size_t bad = 0; /* the first row whose time is not a number or not after the one before */
+  while (bad < n && isfinite((*tv)[bad]) && (bad == 0 || (*tv)[bad] > (*tv)[bad - 1])) bad++;
+  for (size_t k = 0; k < map->ntime_alt; k++) {
+    long c = map_column(t, map->time_alt[k]);
+    double* v = t->col[c].v;
+    for (size_t i = 0; i < n; i++) v[i] *= map->time_to_s;
+    char unused[8];
+    if (check_time(t, v, (size_t)c, n, unused, sizeof unused) != GD_OK) continue;
+    char msg[3 * GD_MAP_NAME];
+    snprintf(msg, sizeof msg, "time from '%s': the map's first clock, '%s', does not increase at line %ld",
+             map->time_alt[k], map->time, row_line(t, bad));
+    note_add(rec->note, sizeof rec->note, msg);
+    *tc = c, *tv = v;
+    if (err_sz) err[0] = '\0'; /* the first clock's error is not this reading's */
+    return GD_OK;
+  }
+  return st;
+}
+
+/* 1 when every row of the channels ch[c][stride * i] equals the first */
+static int all_same(double* const* ch, size_t nch, size_t stride, size_t n) {
+  for (size_t c = 0; c < nch; c++)
+    for (size_t i = 1; i < n; i++)
+      if (!(ch[c][stride * i] == ch[c][0])) return 0;
+  return 1;
+}
+
+/* a sensor left out: its channels taken from gc[0..*ng) and have */
+static void drop_sensor(gyroCol* gc, size_t* ng, int have[2][GD_NSEG][6], int s, int g) {
+  size_t m = 0;
+  for (size_t c = 0; c < *ng; c++)
+    if (!(gc[c].side == s && gc[c].seg == g)) gc[m++] = gc[c];
+  *ng = m;
+  memset(have[s][g], 0, sizeof have[s][g]);
+}
+
 /* what a map does before the recording is built: the time in seconds, checked;
  * every sensor's repeated rows made gaps (its channels in the table's columns
- * when t holds the rows, else in the sensor arrays) */
-static gdStatus map_prepare(gdGaitRecording* rec, const gdTable* t, double* tv, long tc, const gdSensorMap* map,
-                            const gdGaitReadOptions* o, const gyroCol* gc, size_t ng,
-                            size_t n, char* err, size_t err_sz) {
-  if (tc >= 0) {
-    for (size_t i = 0; i < n; i++) tv[i] *= map->time_to_s;
-    GD_TRY(check_time(t, tv, (size_t)tc, n, err, err_sz));
+ * when t holds the rows, else in the sensor arrays); a sensor whose every row
+ * is the same (one that was not recording) left out and noted, when t holds
+ * the rows (else GD_ERR_UNSUPPORTED: the table reader does it) */
+static gdStatus map_prepare(gdGaitRecording* rec, const gdTable* t, double** tvp, long* tcp, const gdSensorMap* map,
+                            const char* path, const gdGaitReadOptions* o, gyroCol* gc, size_t* ng,
+                            int have[2][GD_NSEG][6], size_t n, char* err, size_t err_sz) {
+  if (*tcp >= 0) {
+    for (size_t i = 0; i < n; i++) (*tvp)[i] *= map->time_to_s;
+    GD_TRY(map_clock(rec, t, tcp, tvp, map, n, err, err_sz));
   }
-  double rate = o->rate_hz > 0 ? o->rate_hz : tc >= 0 ? gd_imu_rate_from_time(tv, n) : NAN;
-  int in_table = t->nrows == n;
+  double rate_t = *tcp >= 0 ? gd_imu_rate_from_time(*tvp, n) : NAN;
+  double rate = o->rate_hz > 0 ? o->rate_hz : rate_t;
+  /* the longest NaN run build() fills, from the same rate */
+  size_t maxgap = gdi_gait_gap_samples(o->max_gap_s, *tcp >= 0 ? rate_t : o->rate_hz, n);
+  int in_table = t->nrows == n, events = 0;
+  char dropped[GD_MAP_MAX_SENSORS * GD_MAP_NAME] = "";
   for (size_t k = 0; k < map->nsensors; k++) {
     int s, g;
     gd_gait_map_segment(map->sensor[k].sensor, &s, &g);
     double* ch[6];
-    size_t nch = 0;
-    for (size_t c = 0; c < ng; c++)
+    size_t nch = 0, stride = in_table ? 1 : CH_STRIDE;
+    for (size_t c = 0; c < *ng; c++)
       if (gc[c].side == s && gc[c].seg == g) ch[nch++] = in_table ? t->col[gc[c].col].v : chan(rec, &gc[c]);
-    mark_repeats(ch, nch, in_table ? 1 : CH_STRIDE, n, map->sensor[k].sensor, rate, rec->note, sizeof rec->note);
+    if (nch >= 2 && all_same(ch, nch, stride, n)) {
+      GD_RETURN_IF(!in_table, GD_ERR_UNSUPPORTED, err, err_sz, "a sensor without data");
+      char msg[GD_MAP_NAME + 96];
+      snprintf(msg, sizeof msg, "%s: no data (each of its %zu rows the same: a sensor not recording): left out",
+               map->sensor[k].sensor, n);
+      note_add(rec->note, sizeof rec->note, msg);
+      size_t ld = strlen(dropped);
+      snprintf(dropped + ld, sizeof dropped - ld, "%s%s", ld ? ", " : "", map->sensor[k].sensor);
+      drop_sensor(gc, ng, have, s, g);
+      continue;
+    }
+    events += g != GD_THIGH && nch > 0;
+    GD_TRY(mark_repeats(ch, nch, stride, n, map->sensor[k].sensor, rate, maxgap, o->max_gap_s, t, path, rec->note,
+                        sizeof rec->note, err, err_sz));
   }
+  GD_RETURN_IF(!events, GD_ERR_NODATA, err, err_sz,
+               "%s: no shank or foot gyroscope of the map has data (%s: each of the %zu rows the same)", path, dropped,
+               n);
   return GD_OK;
 }
 
@@ -899,7 +981,7 @@ static gdStatus read_csv_table(gdGaitRecording* rec, const char* path, const gdS
   if (st == GD_OK && n < 2) st = gdi_errf(err, err_sz, GD_ERR_NODATA, "%s: no data rows", path);
   if (st == GD_OK) st = gdi_gait_csv_columns(t, path, map, o, gc, &ng, have, &tc, err, err_sz);
   double* tv = tc >= 0 ? t->col[tc].v : NULL;
-  if (st == GD_OK && map) st = map_prepare(rec, t, tv, tc, map, o, gc, ng, n, err, err_sz);
+  if (st == GD_OK && map) st = map_prepare(rec, t, &tv, &tc, map, path, o, gc, &ng, have, n, err, err_sz);
   if (st == GD_OK) st = fill_from_table(rec, t, gc, ng, have);
   if (st == GD_OK) st = build(rec, t, tv, tc, path, o, gc, ng, have, n, 1, err, err_sz);
   return read_finish(st, rec, path, t, gc, err, err_sz);
@@ -962,11 +1044,12 @@ static gdStatus read_csv_fast(gdGaitRecording* rec, const char* path, const gdSe
     zero_missing(rec, have, n);
     if (n < 2) st = GD_ERR_NODATA;
   }
-  if (st == GD_OK && map) st = map_prepare(rec, fc.hdr, tv, tc, map, o, gc, ng, n, why, why_sz);
+  if (st == GD_OK && map) st = map_prepare(rec, fc.hdr, &tv, &tc, map, path, o, gc, &ng, have, n, why, why_sz);
   /* NaN only where a field was (or a map's repeats are): else no gap to fill */
   if (st == GD_OK) st = build(rec, fc.hdr, tv, tc, path, o, gc, ng, have, n, nonfinite || map, why, why_sz);
   if (st == GD_OK && o->progress) o->progress(o->progress_user, 1.0, "reading");
-  if (st == GD_ERR_UNSUPPORTED) snprintf(why, why_sz, "%s", fc.why[0] ? fc.why : "a column read twice");
+  if (st == GD_ERR_UNSUPPORTED && (fc.why[0] || !why[0]))
+    snprintf(why, why_sz, "%s", fc.why[0] ? fc.why : "a column read twice");
   else if (st != GD_OK && st != GD_ERR_NOMEM) st = GD_ERR_UNSUPPORTED; /* the table reader says what */
   gdi_free(tv);
   gdi_free(dst);

@@ -33,15 +33,24 @@ GD_API gdStatus gd_gait_map_read(const char* path, gdSensorMap* m, char* err, si
 /* Read the CSV `path` into *rec as gd_gait_read_csv does, but with its
  * columns found through `map` (checked by gd_gait_map_read): the named
  * gyroscope and accelerometer columns, scaled to rad/s and m/s^2, the time
- * column scaled to s (none: opt->rate_hz), map->header_rows header rows.
+ * column scaled to s (none: opt->rate_hz; several: the first whose stamps
+ * increase strictly, named in rec->note when it is not the first),
+ * map->header_rows header rows.
  * Other columns are ignored. A sensor whose consecutive samples repeat
  * exactly (every channel equal to the previous row's: a sensor sampled
  * slower than the file's rows and each sample written again) has the repeats
  * replaced by linear interpolation between its own samples; rec->note says
  * which sensor and how many ("left_foot: 700 of 1400 samples repeat the
- * previous one (true rate ~50 Hz): interpolated to 100 Hz").
- * Errors: those of gd_gait_read_csv, and GD_ERR_FORMAT "walk.csv:1: map
- * 'm.json' sensors.left_shank: no column 'Gyro_x' (the file has ...)". */
+ * previous one (true rate ~50 Hz): interpolated to 100 Hz"); one whose every
+ * row is the same (not recording) is left out, and noted.
+ * Errors: those of gd_gait_read_csv (a time error: the first clock's), and
+ * GD_ERR_FORMAT "walk.csv:1: map sensors.left_shank: no column 'Gyro_x' in
+ * the file", "walk.csv:1: map time column 'T' is also a sensor's gyr
+ * column"; GD_ERR_NODATA "walk.csv:700: map sensors.left_foot: every channel
+ * repeats the row before on 31 rows from here (a sensor that stopped
+ * sending?), longer than the 0.1 s that are interpolated; ...", "walk.csv:
+ * no shank or foot gyroscope of the map has data (left_shank: each of the
+ * 600 rows the same)". */
 GD_API gdStatus gd_gait_read_csv_map(gdGaitRecording* rec, const char* path, const gdSensorMap* map,
                                      const gdGaitReadOptions* opt, char* err, size_t err_sz);
 

@@ -81,7 +81,7 @@ typedef struct gdGaitRecording {
                                 holds 0 */
   size_t rows;        /* data rows of the file */
   int resampled;      /* 1 when time_s was uneven (or re-rated) and resampled */
-  char note[320];     /* what the reader left out or overrode, for the caller to show ("" when
+  char note[1024];    /* what the reader left out or overrode, for the caller to show ("" when
                          nothing): .sto IMU columns on no thigh or shank, a header DataRate the
                          time stamps disagree with */
 } gdGaitRecording;

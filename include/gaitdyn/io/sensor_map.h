@@ -22,6 +22,12 @@
  * for the axes x, y, z (null or "" for an absent axis). Units: gyroscope dps
  * (deg_s) or rad_s; accelerometer g or m_s2; time s, ms or us. "time" may be
  * null or absent: evenly spaced rows at "rate_hz" (or the reader's rate).
+ * "time.column" may also be an array of up to GD_MAP_MAX_CLOCKS names, the
+ * same clock written by several sensors (["Time_2", "Time_3"]): the first
+ * whose time stamps increase strictly is the time, so that a file whose
+ * first clock repeats its stamps (a sensor that ran at half the rate of the
+ * rows writes each of its samples twice, time stamp included) is still read;
+ * the recording's note names the clock used when it is not the first.
  * "comment" is free text. Unknown keys are errors.
  *
  * "format": "xsens" (default "csv") maps Xsens MT Manager text exports, one
@@ -45,6 +51,7 @@ extern "C" {
 
 #define GD_MAP_MAX_SENSORS 16 /* sensors in one map */
 #define GD_MAP_NAME 96        /* longest column or sensor name + 1 */
+#define GD_MAP_MAX_CLOCKS 8   /* names in "time.column" */
 
 /* what the map's files are ("format") */
 typedef enum gdSensorMapFormat {
@@ -68,7 +75,10 @@ typedef struct gdSensorMap {
   int header_rows;             /* rows of column names (1 default; 2 for a sensor row + axis row,
                                   the names then joined with '_' as gd_csv_read does) */
   char time[GD_MAP_NAME];      /* time column ("" = none) */
-  double time_to_s;            /* time value × this = s */
+  double time_to_s;            /* time value × this = s (every clock's) */
+  char time_alt[GD_MAP_MAX_CLOCKS - 1][GD_MAP_NAME]; /* the other clocks, in the order to try them */
+  size_t ntime_alt;
+
   double rate_hz;              /* "rate_hz": Hz of evenly spaced rows when there is no time column
                                   (0: not given) */
   size_t nsensors;
@@ -80,7 +90,8 @@ typedef struct gdSensorMap {
  * (GD_ERR_FORMAT, message "name: ..." naming the key): not JSON (with the
  * line), a key or value of the wrong type, an unknown key, an unknown unit,
  * a scale that is not a finite number > 0, no sensor, more than
- * GD_MAP_MAX_SENSORS, a name longer than GD_MAP_NAME - 1, a sensor with no
+ * GD_MAP_MAX_SENSORS, a name longer than GD_MAP_NAME - 1, a time column
+ * array that is empty, longer than GD_MAP_MAX_CLOCKS or names one twice, a sensor with no
  * gyroscope column; an unknown "format"; with "xsens", a sensor with neither or
  * both of "file" and "device_id", a device_id that is not 1-16 hex digits,
  * "time" or "header_rows"; without it, "file" or "device_id". */

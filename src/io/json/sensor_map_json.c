@@ -129,14 +129,35 @@ static gdStatus sensor(gdSensorMapEntry* e, const cJSON* o, int xsens, const cha
   return GD_OK;
 }
 
+/* "time.column": a name, or an array of 1..GD_MAP_MAX_CLOCKS different names
+ * (the first in m->time, the others in m->time_alt) */
+static gdStatus clocks(gdSensorMap* m, const cJSON* v, const char* name, char* err, size_t err_sz) {
+  m->ntime_alt = 0;
+  if (!cJSON_IsArray(v)) return copy_name(m->time, v, name, "time.column", err, err_sz);
+  int n = cJSON_GetArraySize(v);
+  GD_RETURN_IF(n < 1 || n > GD_MAP_MAX_CLOCKS, GD_ERR_FORMAT, err, err_sz,
+               "%s: time.column: expected a column name or an array of 1-%d names (clocks to try in order)", name,
+               GD_MAP_MAX_CLOCKS);
+  for (int k = 0; k < n; k++) {
+    char* dst = k ? m->time_alt[k - 1] : m->time;
+    GD_TRY(copy_name(dst, cJSON_GetArrayItem(v, k), name, "time.column", err, err_sz));
+    GD_RETURN_IF(!dst[0], GD_ERR_FORMAT, err, err_sz, "%s: time.column: name %d is empty", name, k + 1);
+    for (int j = 0; j < k; j++)
+      GD_RETURN_IF(!strcmp(dst, j ? m->time_alt[j - 1] : m->time), GD_ERR_FORMAT, err, err_sz,
+                   "%s: time.column: '%s' is given twice", name, dst);
+  }
+  m->ntime_alt = (size_t)n - 1;
+  return GD_OK;
+}
+
 /* the "time" object */
 static gdStatus time_key(gdSensorMap* m, const cJSON* o, const char* name, char* err, size_t err_sz) {
   if (cJSON_IsNull(o)) return GD_OK;
   GD_RETURN_IF(!cJSON_IsObject(o), GD_ERR_FORMAT, err, err_sz,
-               "%s: time: expected {\"column\": NAME, \"unit\": s|ms|us} or null", name);
+               "%s: time: expected {\"column\": NAME or [NAME, ...], \"unit\": s|ms|us} or null", name);
   double f = NAN;
   for (const cJSON* c = o->child; c; c = c->next) {
-    if (!strcmp(c->string, "column")) GD_TRY(copy_name(m->time, c, name, "time.column", err, err_sz));
+    if (!strcmp(c->string, "column")) GD_TRY(clocks(m, c, name, err, err_sz));
     else if (!strcmp(c->string, "unit"))
       GD_TRY(unit_factor(c, time_units, time_f, 3, "s, ms or us", &f, name, "time.unit", err, err_sz));
     else
