@@ -259,6 +259,43 @@ static void test_strides_rules(void) {
   GD_CHECK(u[0].time == 1 && u[1].time == 1.5 && u[2].time == 2);
 }
 
+/* A toe-off and a heel strike further apart than max_swing (1.5 s): of the
+ * two, the one further from the swing's MS goes. Six strides of rate_at's
+ * shape from 2.8 s; the first has no toe-off valley but a dip 1.35 s before
+ * its MS (in the standing before: that toe-off goes), the last no contact
+ * valley but a dip 1.4 s after its MS (in the standing after: that heel
+ * strike goes, the toe-off stays). */
+static void test_swing_pairing(void) {
+  static double w[1200];
+  const double first_to = 2.8;
+  const size_t nw = sizeof w / sizeof *w;
+  for (size_t i = 0; i < nw; i++) {
+    double t = (double)i / RATE, v = -0.5;
+    for (int k = 0; k < 6; k++) {
+      double to = first_to + k * T_STRIDE;
+      v += 5.0 * g(t, to + 0.2, 0.08) - (k == 5 ? 0.0 : 2.0) * g(t, to + 0.45, 0.025) -
+           (k == 0 ? 0.0 : 2.5) * g(t, to, 0.04);
+    }
+    v -= 2.0 * g(t, first_to + 0.2 - 1.35, 0.03) + 2.0 * g(t, first_to + 5 * T_STRIDE + 0.2 + 1.4, 0.03);
+    w[i] = v;
+  }
+  static gdEvent ev[128];
+  size_t nev = 0;
+  GD_CHECK_EQ_INT(gd_events_detect(ev, 128, &nev, w, nw, 0.0, RATE, GD_RIGHT, NULL), GD_OK);
+  int to_first = 0, hs_last = 0, to_last = 0, ms = 0;
+  double last_ms = first_to + 5 * T_STRIDE + 0.2;
+  for (size_t j = 0; j < nev; j++) {
+    ms += ev[j].type == GD_EVENT_MS;
+    if (ev[j].type == GD_EVENT_TO && ev[j].time < first_to + 0.2) to_first++;
+    if (ev[j].type == GD_EVENT_TO && fabs(ev[j].time - (last_ms - 0.2)) < 0.01) to_last++;
+    if (ev[j].type == GD_EVENT_HS && ev[j].time > last_ms) hs_last++;
+  }
+  GD_CHECK_EQ_INT(ms, 6);
+  GD_CHECK_MSG(to_first == 0, "a toe-off 1.35 s before the first MS kept");
+  GD_CHECK_MSG(to_last == 1 && hs_last == 0, "last swing: %d toe-offs at it, %d heel strikes after it", to_last,
+               hs_last);
+}
+
 static void test_stream(void) {
   static truthEv tr[256];
   size_t ntr = make_truth(tr, N / RATE);
@@ -481,6 +518,7 @@ int main(void) {
   test_refine_impact();
   test_offline_errors();
   test_strides_rules();
+  test_swing_pairing();
   test_stream();
   return gd_test_result();
 }

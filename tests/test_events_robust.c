@@ -43,26 +43,29 @@ typedef struct xform {
   double step_dps;     /* bias step on every axis from the middle of the walk on, deg/s */
   double stand_before; /* s of standing kept before the walk's first lift-off (0: all) */
   double stand_after;  /* s of standing kept after its final landing (0: all) */
+  int half_rate;       /* 1: every IMU the detector sees at half the rate (50 Hz), as the reader gives it */
 } xform;
 
 /* tier 0: plausible older walkers, every event must be found (the checks at the end); 1: harder,
  * bounded; 2: beyond the older walkers of the issue (stress), printed and loosely bounded */
 static const xform xforms[] = {
-    {"as recorded (young)", 0, 1.0, 1.0, 1.0, 1.0, 1.0, 0, 0, 0, 0},
-    {"slower x1.2", 0, 1.2, 1.0, 1.0, 1.0, 1.0, 0, 0, 0, 0},
-    {"slower x1.4", 0, 1.4, 1.0, 1.0, 1.0, 1.0, 0, 0, 0, 0},
-    {"slower x1.6", 0, 1.6, 1.0, 1.0, 1.0, 1.0, 0, 0, 0, 0},
-    {"range of motion x0.75", 0, 1.0, 0.75, 1.0, 1.0, 1.0, 0, 0, 0, 0},
-    {"range of motion x0.6", 0, 1.0, 0.6, 1.0, 1.0, 1.0, 0, 0, 0, 0},
-    {"older: slower x1.4, range x0.75", 0, 1.4, 0.75, 1.0, 1.0, 1.0, 0, 0, 0, 0},
-    {"older + standing cut to 1 s before, 0.5 s after", 0, 1.4, 0.75, 1.0, 1.0, 1.0, 0, 0, 1.0, 0.5},
-    {"older + double support x1.5", 1, 1.4, 0.75, 1.5, 1.0, 1.0, 0, 0, 0, 0},
-    {"older + noise 3 deg/s, bias step 5 deg/s", 1, 1.4, 0.75, 1.0, 1.0, 1.0, 3.0, 5.0, 0, 0},
-    {"older + hesitant first/last step (x1.3 slower, x0.8 range)", 1, 1.4, 0.75, 1.0, 1.3, 0.8, 0, 0, 0, 0},
-    {"stress: older + double support x2", 2, 1.4, 0.75, 2.0, 1.0, 1.0, 0, 0, 0, 0},
-    {"stress: older + shuffling first/last step (x1.5 slower, x0.6 range)", 2, 1.4, 0.75, 1.0, 1.5, 0.6, 0, 0, 0, 0},
+    {"as recorded (young)", 0, 1.0, 1.0, 1.0, 1.0, 1.0, 0, 0, 0, 0, 0},
+    {"slower x1.2", 0, 1.2, 1.0, 1.0, 1.0, 1.0, 0, 0, 0, 0, 0},
+    {"slower x1.4", 0, 1.4, 1.0, 1.0, 1.0, 1.0, 0, 0, 0, 0, 0},
+    {"slower x1.6", 0, 1.6, 1.0, 1.0, 1.0, 1.0, 0, 0, 0, 0, 0},
+    {"range of motion x0.75", 0, 1.0, 0.75, 1.0, 1.0, 1.0, 0, 0, 0, 0, 0},
+    {"range of motion x0.6", 0, 1.0, 0.6, 1.0, 1.0, 1.0, 0, 0, 0, 0, 0},
+    {"older: slower x1.4, range x0.75", 0, 1.4, 0.75, 1.0, 1.0, 1.0, 0, 0, 0, 0, 0},
+    {"older + standing cut to 1 s before, 0.5 s after", 0, 1.4, 0.75, 1.0, 1.0, 1.0, 0, 0, 1.0, 0.5, 0},
+    {"older + double support x1.5", 1, 1.4, 0.75, 1.5, 1.0, 1.0, 0, 0, 0, 0, 0},
+    {"older + noise 3 deg/s, bias step 5 deg/s", 1, 1.4, 0.75, 1.0, 1.0, 1.0, 3.0, 5.0, 0, 0, 0},
+    {"older + hesitant first/last step (x1.3 slower, x0.8 range)", 1, 1.4, 0.75, 1.0, 1.3, 0.8, 0, 0, 0, 0, 0},
+    {"stress: older + double support x2", 2, 1.4, 0.75, 2.0, 1.0, 1.0, 0, 0, 0, 0, 0},
+    {"stress: older + shuffling first/last step (x1.5 slower, x0.6 range)", 2, 1.4, 0.75, 1.0, 1.5, 0.6, 0, 0, 0, 0, 0},
     {"stress: x1.6, range x0.6, double support x1.5, hesitant, noise, little standing", 2, 1.6, 0.6, 1.5, 1.3, 0.8,
-     3.0, 5.0, 1.0, 0.5},
+     3.0, 5.0, 1.0, 0.5, 0},
+    {"every IMU at 50 Hz (each second sample interpolated)", 1, 1.0, 1.0, 1.0, 1.0, 1.0, 0, 0, 0, 0, 1},
+    {"older + every IMU at 50 Hz", 1, 1.4, 0.75, 1.0, 1.0, 1.0, 0, 0, 0, 0, 1},
 };
 #define NXF (sizeof xforms / sizeof xforms[0])
 #define NVAR 3 /* thigh + shank, shank only, thigh + shank + foot */
@@ -152,6 +155,15 @@ static double step_end(const footRef ref[2], int first, double t0, double rate) 
   return first ? ref[s].first_land : t0 + ref[s].sw0[ref[s].nsw - 1] / rate;
 }
 
+/* an IMU at half the rate of the rows (x n×3, NULL: none), as the reader
+ * gives it: each odd sample was the even one written again, and is
+ * interpolated between its neighbours (the last one held) */
+static void half_rate(double* x, size_t n) {
+  for (size_t j = 1; x && j < n; j += 2)
+    for (int a = 0; a < 3; a++)
+      x[3 * j + a] = j + 1 < n ? 0.5 * (x[3 * (j - 1) + a] + x[3 * (j + 1) + a]) : x[3 * (j - 1) + a];
+}
+
 static void transform(warped* W, const xform* X, const gdGaitRecording* rec, const double* pr[2][2],
                       size_t n, const footRef ref[2], uint64_t seed) {
   memset(W, 0, sizeof *W);
@@ -214,6 +226,11 @@ static void transform(warped* W, const xform* X, const gdGaitRecording* rec, con
     }
   }
   free(u), free(amp), free(ds), free(hes);
+  if (X->half_rate)
+    for (int s = 0; s < 2; s++) {
+      half_rate(W->gyro[s][GD_THIGH], W->n), half_rate(W->gyro[s][GD_SHANK], W->n);
+      half_rate(W->foot[s], W->n); /* the detector's foot; the reference's swing test keeps its own */
+    }
 }
 
 /* per transformation and variant */
@@ -324,7 +341,7 @@ static void check_xform(const xform* X, const result res[NVAR], const refcheck* 
   for (int v = 0; v < NVAR; v++) {
     const result* R = &res[v];
     double hs = mean_abs(&R->hs), st = R->st_abs / (R->st_n ? R->st_n : 1), tosd = sd(&R->to);
-    if (X->tier == 0) {
+    if (X->tier == 0 || X->half_rate) { /* at 50 Hz: every event found, the errors bounded as tier 1's */
       GD_CHECK_MSG(R->hs.missed == 0 && R->hs.extra == 0, "%s, variant %d: HS missed %d, extra %d",
                    nm, v, R->hs.missed, R->hs.extra);
       GD_CHECK_MSG(R->to.missed == 0 && R->to.extra == 0, "%s, variant %d: TO missed %d, extra %d", nm, v,

@@ -339,10 +339,13 @@ gdStatus gdi_events_detect(gdEvent* ev, size_t cap, size_t* nev, const double* w
         }
     }
 
-    /* plausible swing duration (Aminian/Kiernan pairing rule) */
+    /* plausible swing duration (Aminian/Kiernan pairing rule): of a pair too far apart, the one
+     * further from its MS goes (a swing peaks between its toe-off and its contact; on a final
+     * landing too shallow to time, the valley found in the standing after it is that one) */
     if (ito >= 0 && ihs >= 0) {
       double sw = (double)(ihs - ito) / rate_hz;
-      if (sw < s->min_swing || sw > s->max_swing) ito = -1;
+      if (sw < s->min_swing) ito = -1;
+      else if (sw > s->max_swing) *((size_t)ihs - im > im - (size_t)ito ? &ihs : &ito) = -1;
     }
 
     /* emit in time order: TO, MS, HS */
