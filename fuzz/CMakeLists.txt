@@ -3,7 +3,7 @@
 # replay tests (tests/data/fuzz/<target>/: crashers found and fixed, kept as
 # regression inputs) that run in ctest with any compiler.
 set(GD_FUZZ_TARGETS fuzz_csv fuzz_opensim fuzz_trc fuzz_model_json fuzz_c3d fuzz_c3d_grf fuzz_ctrl_json fuzz_motor_json
-    fuzz_gyro_csv fuzz_gyro_sto fuzz_gyro_analyze fuzz_grf_xml fuzz_grf_mot fuzz_sensor_map fuzz_xsens fuzz_csv_blocks)
+    fuzz_gyro_csv fuzz_gyro_sto fuzz_gyro_analyze fuzz_grf_xml fuzz_grf_mot fuzz_sensor_map fuzz_gyro_map fuzz_xsens fuzz_csv_blocks)
 
 if(GD_BUILD_TESTS AND NOT GD_BUILD_FUZZ)
   foreach(t ${GD_FUZZ_TARGETS})

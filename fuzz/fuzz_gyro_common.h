@@ -87,9 +87,9 @@ static inline void gd_fuzz_gyro_check(const gdGaitRecording* rec, const gdGaitRe
   GD_FUZZ_REQUIRE(in->axis_given == (o->axis >= 0));
   for (int k = 0; k < 3; k++)
     GD_FUZZ_REQUIRE(in->axis[k] == (o->axis == k ? (o->flip ? -1.0 : 1.0) : 0.0));
-  int shanks = 0;
+  int events = 0; /* shank or foot gyroscopes: the reader asks for one */
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       const double* a = in->gyro[s][g];
       GD_FUZZ_REQUIRE(a == rec->gyro[s][g]);
       int na = in->naxes[s][g];
@@ -98,7 +98,7 @@ static inline void gd_fuzz_gyro_check(const gdGaitRecording* rec, const gdGaitRe
         continue;
       }
       GD_FUZZ_REQUIRE(na >= 1 && na <= 3);
-      shanks += g == GD_SHANK;
+      events += g != GD_THIGH;
       /* finite rates within the gyroscope range; a missing axis holds zeros */
       int zero_axes = 0;
       for (int k = 0; k < 3; k++) {
@@ -112,10 +112,10 @@ static inline void gd_fuzz_gyro_check(const gdGaitRecording* rec, const gdGaitRe
       }
       GD_FUZZ_REQUIRE(zero_axes >= 3 - na);
     }
-  GD_FUZZ_REQUIRE(shanks >= 1);
+  GD_FUZZ_REQUIRE(events >= 1);
   /* accelerometers: finite specific forces within range on the same time base */
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       const double* a = rec->acc[s][g];
       int na = rec->acc_naxes[s][g];
       GD_FUZZ_REQUIRE(a ? na >= 1 && na <= 3 : na == 0);
@@ -143,7 +143,7 @@ static inline void gd_fuzz_gyro_same(const gdGaitRecording* a, const gdGaitRecor
   GD_FUZZ_REQUIRE(memcmp(a->in.naxes, b->in.naxes, sizeof a->in.naxes) == 0);
   GD_FUZZ_REQUIRE(strcmp(a->note, b->note) == 0);
   for (int s = 0; s < 2; s++)
-    for (int g = 0; g < 2; g++) {
+    for (int g = 0; g < GD_NSEG; g++) {
       GD_FUZZ_REQUIRE(!a->gyro[s][g] == !b->gyro[s][g]);
       if (a->gyro[s][g])
         GD_FUZZ_REQUIRE(memcmp(a->gyro[s][g], b->gyro[s][g], 3 * a->in.n * sizeof(double)) == 0);
