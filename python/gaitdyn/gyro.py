@@ -174,7 +174,10 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
     arrays, or pandas DataFrames when pandas is importable (as_pandas None)
     or as_pandas=True; n_bouts, n_turns, still_s (s) and rate_hz (Hz); toe_offs:
     per leg with events, what timed its toe-offs (as summary.json's
-    events.<side>.toe_offs)."""
+    events.<side>.toe_offs); notes: what the reader interpolated, left out or
+    overrode ("" when nothing; `gaitdyn gyro` prints it as "note:" on stderr),
+    e.g. a sensor at half the rate, a sensor left out for having no data, the
+    clock a map took."""
     keep = []
     lengths = _segment_lengths(height, thigh_length, shank_length)
     rec = None
@@ -193,7 +196,8 @@ def gyro(recording, rate=None, t0=0.0, as_pandas=None, map=None, hs_impact=False
            "n_bouts": res.nbout,
            "n_turns": res.n_turn, "still_s": res.still_s, "rate_hz": res.rate_hz,
            "toe_offs": {side: text(lib.gd_gait_toe_off_marker_str(res.toe_off_marker[k]))
-                        for side, k in _SIDES.items() if res.event_segment[k]}}
+                        for side, k in _SIDES.items() if res.event_segment[k]},
+           "notes": text(rec.note) if rec is not None else ""}
     if as_pandas or as_pandas is None:
         try:
             import pandas as pd

@@ -310,6 +310,34 @@ def test_gyro_events_from(data, cli, tmp_path):
             gaitdyn.gyro(rec, map=full, events_from=bad)
 
 
+def test_gyro_notes(data, tmp_path):
+    """The reader's notes come back as `notes`: a Marpino walk's half-rate left foot
+    and repeated last row; with its left thigh's columns zeroed (a sensor not
+    recording) the thigh is left out, as `gaitdyn gyro` notes it, and the right
+    leg's events are unchanged."""
+    rec = need(data / "marpino-walking-young/20180518_1.csv")
+    a = gaitdyn.gyro(rec, map=MARPINO_MAP, as_pandas=False)
+    assert "left_foot: 700 of 1400 samples repeat the previous one" in a["notes"]
+    assert "right_foot: 1 repeated sample" in a["notes"] and "no data" not in a["notes"]
+    lines = rec.read_text().splitlines()
+    head = [c.strip() for c in lines[0].split(",")]
+    dead = [i for i, c in enumerate(head) if c.endswith("_4") and c.startswith(("Acc_read", "Gyro_read"))]
+    assert len(dead) == 6
+    rows = [lines[0]]
+    for ln in lines[1:]:
+        f = ln.split(",")
+        for i in dead:
+            f[i] = "0"
+        rows.append(",".join(f))
+    zeroed = tmp_path / "no_left_thigh.csv"
+    zeroed.write_text("\n".join(rows) + "\n")
+    b = gaitdyn.gyro(zeroed, map=MARPINO_MAP, as_pandas=False)
+    assert "left_thigh: no data (each of its 1400 rows the same: a sensor not recording): left out" in b["notes"]
+    right = lambda g: g["events"][g["events"]["side"] == "right"]  # noqa: E731
+    assert len(right(b)) > 10 and right(b).tobytes() == right(a).tobytes()
+    assert b["toe_offs"]["left"] == "the foot's toe-off"
+
+
 def test_gyro_toe_offs(data, cli, tmp_path):
     """toe_offs= picks what times the toe-offs, as `--toe-offs`: the events of
     gyro() and analyze() equal the CLI's for each choice; the heel strikes do
